@@ -2,6 +2,8 @@
 // A scenario: which hull, in which sea, at which speed and heading, for how long, with which force
 // model, and what to write. The file format is documented in docs/scenario-format.md; every key is
 // validated (unknown keys, wrong types and out-of-range values are errors naming the key path).
+#include "hydro/control/HorizontalPose.h"
+#include "hydro/control/ThrusterAllocation.h"
 #include "hydro/hull/MassProperties.h"
 #include "hydro/hull/TriangleMesh.h"
 #include "hydro/waves/SeaState.h"
@@ -11,6 +13,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace hullwave::scenario {
 
@@ -27,8 +30,9 @@ struct HullSpec {
 };
 
 struct ShipSpec {
-  double heading = 0.0; ///< rad, the bow's direction from +x
-  double speed = 0.0;   ///< m/s: forward speed, held by a thrust controller against calm-water resistance
+  double heading = 0.0;                     ///< rad, the bow's direction from +x
+  std::array<double, 2> position{0.0, 0.0}; ///< m: the centre of gravity's horizontal start position
+  double speed = 0.0; ///< m/s: forward speed, held by a thrust controller against calm-water resistance
 };
 
 struct RadiationSpec {
@@ -45,6 +49,62 @@ struct RadiationSpec {
   std::array<double, 3> horizontalDecayRate{0.02, 0.02, 0.02};
 };
 
+/// Wind (hydro/environment/WindLoad.h): mean at 10 m, Froya gusts, coefficients of Fossen's simple
+/// form on projected areas (the hull's topsides by default).
+struct WindSpec {
+  bool enabled = false;
+  double speed = 0.0;     ///< m/s, 1-hour mean at 10 m
+  double direction = 0.0; ///< rad, toward, from +x
+  double height = 10.0;   ///< m, reference height
+  bool gusts = true;
+  std::optional<std::uint64_t> gustSeed;                  ///< default: sea.seed
+  std::optional<double> frontalArea, lateralArea, length; ///< m^2, m^2, m (default: from the hull)
+  std::array<double, 3> coefficients{0.70, 0.80, 0.10};   ///< c_x, c_y, c_n
+};
+
+/// Current: uniform, acting through the relative velocity on the hull's quadratic drag (cross-flow,
+/// hydro/environment/CrossFlowDrag.h) and linear damping (CurrentDamping.h); optionally the
+/// coefficient-table current load (CurrentLoad.h) instead of the cross-flow drag.
+struct CurrentSpec {
+  bool enabled = false;
+  double speed = 0.0;               ///< m/s
+  double direction = 0.0;           ///< rad, toward, from +x
+  std::string model = "cross-flow"; ///< cross-flow | coefficients
+  double crossFlowDrag = 1.0;       ///< C_D
+};
+
+struct EnvironmentSpec {
+  WindSpec wind;
+  CurrentSpec current;
+  /// Quadratic hull drag in still water (the cross-flow drag with zero current) even without a
+  /// current section.
+  bool hullDrag = false;
+  std::string waveDrift = "off"; ///< off | mean | slow (Newman)
+};
+
+struct SetPointSpec {
+  double time = 0.0;
+  HorizontalPose target;
+};
+
+/// The DP controller (hydro/control): seed 002's spring law or a PID with wave filter, thrusters
+/// and a watch circle.
+struct ControllerSpec {
+  std::string type = "none";            ///< none | spring | pid
+  std::optional<HorizontalPose> target; ///< default: the start position and heading
+  double forceGain = 0.0;               ///< spring k_f, N/m
+  double momentGain = 0.0;              ///< spring k_m, N m/rad
+  // PID: gains by pole placement (bandwidth, damping ratio) unless given explicitly.
+  double bandwidth = 0.05; ///< rad/s
+  double dampingRatio = 1.0;
+  std::optional<std::array<double, 3>> proportionalGain, integralGain, derivativeGain;
+  std::optional<std::array<double, 3>> maximumDemand; ///< N, N, N m (PID without thrusters)
+  std::optional<double> waveFilterCutoff;             ///< rad/s
+  std::vector<Thruster> thrusters;
+  std::optional<double> watchCircle; ///< m
+  std::vector<SetPointSpec> setPoints;
+};
+
 struct Scenario {
   std::filesystem::path file;
   std::string name;
@@ -55,9 +115,12 @@ struct Scenario {
   SeaState sea;
   ShipSpec ship;
   RadiationSpec radiation;
+  EnvironmentSpec environment;
+  ControllerSpec controller;
   double duration = 60.0;       ///< s
   double timeStep = 1.0 / 60.0; ///< s, the engine's step (sub-stepped as the plug-in recommends)
   double outputInterval = 0.1;  ///< s between rows of timeseries.csv
+  double statisticsFrom = 0.0;  ///< s: the summary's statistics use t >= this
   /// Seconds over which the waves are ramped in (negative: three peak periods).
   double waveRamp = -1.0;
   double rollThreshold = 72.0 * 3.14159265358979323846 / 180.0; ///< rad

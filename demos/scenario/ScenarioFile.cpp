@@ -1,5 +1,6 @@
 // Parsing and validating scenario files (docs/scenario-format.md).
 #include "demos/scenario/Scenario.h"
+#include "demos/scenario/ScenarioSections.h"
 #include "demos/scenario/YamlFields.h"
 #include "hydro/core/Constants.h"
 #include "hydro/core/Error.h"
@@ -119,6 +120,7 @@ Scenario loadScenario(const std::filesystem::path& file) {
     auto ship = f.map("ship");
     s.ship.heading = degToRad(ship.number("heading_deg", 0.0, -360.0, 360.0));
     s.ship.speed = ship.number("speed_m_s", 0.0, 0.0, 30.0);
+    if (auto p = ship.numbers("position_m", 2, -1e7, 1e7)) s.ship.position = {(*p)[0], (*p)[1]};
     ship.rejectUnknownKeys();
   }
   {
@@ -138,7 +140,12 @@ Scenario loadScenario(const std::filesystem::path& file) {
       std::copy(h->begin(), h->end(), s.radiation.horizontalDecayRate.begin());
     r.rejectUnknownKeys();
   }
+  s.environment = readEnvironment(f.map("environment"));
+  if (s.environment.waveDrift != "off" && s.sea.spectrum == "calm")
+    f.fail("environment.wave_drift", "needs waves (sea.spectrum is calm)");
+  s.controller = readController(f.map("controller"));
   s.duration = f.number("duration_s", 60.0, 1e-3, 1e6);
+  s.statisticsFrom = f.number("statistics_from_s", 0.0, 0.0, 1e6);
   s.timeStep = f.number("time_step_s", 1.0 / 60.0, 1e-5, 1.0);
   s.outputInterval = f.number("output_interval_s", 0.1, 1e-5, 1e4);
   s.waveRamp = f.number("wave_ramp_s", s.sea.spectrum == "calm" ? 0.0 : 3.0 * s.sea.tp, 0.0, 1e5);
@@ -147,6 +154,7 @@ Scenario loadScenario(const std::filesystem::path& file) {
     s.rollThreshold = degToRad(c.number("roll_threshold_deg", 72.0, 1.0, 180.0));
     c.rejectUnknownKeys();
   }
+  if (s.statisticsFrom >= s.duration) f.fail("statistics_from_s", "must be before the end (duration_s)");
   if (s.outputInterval < s.timeStep) f.fail("output_interval_s", "must not be shorter than time_step_s");
   f.rejectUnknownKeys();
   return s;

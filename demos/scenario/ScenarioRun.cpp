@@ -1,5 +1,7 @@
 #include "demos/scenario/ScenarioRun.h"
 
+#include "demos/scenario/ScenarioLoads.h"
+#include "hydro/core/Diagnostics.h"
 #include "hydro/core/Error.h"
 #include "hydro/forces/CalmWaterResistance.h"
 #include "hydro/forces/HeadTransverseDecomposition.h"
@@ -115,6 +117,9 @@ RunResult runScenario(const Scenario& sc, const std::filesystem::path& out, cons
   Pose start;
   start.rotation = yaw * eq.pose.rotation;
   start.position = yaw * eq.pose.position;
+  // Then move it so that its centre of gravity starts above ship.position_m.
+  const Eigen::Vector3d G0start = start.toWorld(mp.centreOfGravity);
+  start.position += Eigen::Vector3d(sc.ship.position[0] - G0start.x(), sc.ship.position[1] - G0start.y(), 0.0);
 
   auto body = bullet::createHullRigidBody(mesh, mp, start);
   bullet::DynamicsWorld bulletWorld(waves); // declared after the body, so it is destroyed first
@@ -137,7 +142,14 @@ RunResult runScenario(const Scenario& sc, const std::filesystem::path& out, cons
         std::make_shared<const HeadTransverseDecomposition>(decompositionHull(mesh, mp, eq.pose, 40, rho, g), ds);
     const double omegaRef = sc.sea.tp > 0 ? 2 * kPi / sc.sea.tp : 0.5;
     hydro.setPressureIntegration(false);
-    hydro.setRadiation(model->radiationCoefficients(omegaRef));
+    // Its radiation is at the peak frequency; the scenario's horizontal decay (the low-frequency
+    // viscous drag of surge, sway and yaw) is added as for the other models.
+    RadiationCoefficients r = model->radiationCoefficients(omegaRef);
+    Matrix6d M = Matrix6d::Zero();
+    M.topLeftCorner<3, 3>() = mp.mass * Eigen::Matrix3d::Identity();
+    M.bottomRightCorner<3, 3>() = mp.inertia;
+    addHorizontalDecay(sc.radiation, M, r);
+    hydro.setRadiation(r);
     hydro.addLoad(std::make_shared<HeadTransverseDecompositionLoad>(model, waves));
   }
   if (sc.ship.speed > 0) {
@@ -153,18 +165,29 @@ RunResult runScenario(const Scenario& sc, const std::filesystem::path& out, cons
     hydro.addLoad(resistance);
     hydro.addLoad(std::make_shared<SpeedController>(gains, resistance));
   }
+  ScenarioLoads environment(sc, hydro, mesh, eq.pose, start, waves);
   water.setWaveRamp(sc.waveRamp);
   body.body->setLinearVelocity(bullet::toBullet(yaw * Eigen::Vector3d(sc.ship.speed, 0, 0)));
 
   std::filesystem::create_directories(out);
   std::ofstream csv(out / "timeseries.csv");
   if (!csv) throw Error((out / "timeseries.csv").string() + ": cannot write");
-  csv << "t_s,x_m,y_m,z_m,roll_deg,pitch_deg,yaw_deg,heave_m,u_m_s,v_m_s,w_m_s,heave_force_N,state\n";
+  csv << "t_s,x_m,y_m,z_m,roll_deg,pitch_deg,yaw_deg,heave_m,u_m_s,v_m_s,w_m_s,heave_force_N,state";
+  for (const char* group : ScenarioLoads::kGroupNames)
+    csv << ',' << group << "_x_N," << group << "_y_N," << group << "_n_Nm";
+  csv << '\n';
   csv << std::setprecision(9);
 
   const Eigen::Vector3d G0 = start.toWorld(mp.centreOfGravity);
   std::array<Accumulator, 6> acc;
+  std::array<std::array<Accumulator, 3>, ScenarioLoads::kGroups> loadAcc;
   RunResult result;
+  double statisticsFrom = sc.statisticsFrom;
+  if (statisticsFrom >= sc.duration) {
+    warn(sc.file.string() + ": statistics_from_s " + std::to_string(sc.statisticsFrom) +
+         " s is not before the end of the run: the statistics use the whole run");
+    statisticsFrom = 0.0;
+  }
   double nextRow = 0.0, nextProgress = 0.0;
   auto record = [&] {
     const auto s = hull.state(water.coordinateSystem(), water.time());
@@ -175,17 +198,33 @@ RunResult runScenario(const Scenario& sc, const std::filesystem::path& out, cons
     const double yawDeg = radToDeg(std::atan2(R(1, 0), R(0, 0)));
     // Surge and sway in the axes of the initial heading, heave relative to rest.
     const Eigen::Vector3d d = yaw.conjugate() * (G - G0);
-    const double values[6] = {d.x(), d.y(), d.z(), roll, pitch, yawDeg};
-    for (int i = 0; i < 6; ++i) acc[i].add(values[i]);
+    // Yaw in the summary: the heading change from the start, wrapped to (-180, 180].
+    const double yawChange = radToDeg(std::remainder(std::atan2(R(1, 0), R(0, 0)) - sc.ship.heading, 2.0 * kPi));
+    const double values[6] = {d.x(), d.y(), d.z(), roll, pitch, yawChange};
+    std::array<Eigen::Vector3d, ScenarioLoads::kGroups> groups;
+    groups.fill(Eigen::Vector3d::Zero());
+    const auto& models = hydro.loadModels();
+    const auto& loads = hull.lastLoads().loads;
+    for (std::size_t i = 0; i < models.size() && i < loads.size(); ++i)
+      if (const int k = ScenarioLoads::group(models[i]->name()); k >= 0)
+        groups[k] += Eigen::Vector3d(loads[i].force.x(), loads[i].force.y(), loads[i].moment.z());
+    if (water.time() >= statisticsFrom - 1e-9) {
+      for (int i = 0; i < 6; ++i) acc[i].add(values[i]);
+      for (int k = 0; k < ScenarioLoads::kGroups; ++k)
+        for (int j = 0; j < 3; ++j) loadAcc[k][j].add(groups[k](j));
+    }
     const Eigen::Vector3d v = R.transpose() * s.linearVelocity;
     csv << water.time() << ',' << G.x() << ',' << G.y() << ',' << G.z() << ',' << roll << ',' << pitch << ','
         << yawDeg << ',' << d.z() << ',' << v.x() << ',' << v.y() << ',' << v.z() << ','
-        << hull.lastLoads().pressure.force.z() << ',' << toString(hull.capsize().state()) << '\n';
+        << hull.lastLoads().pressure.force.z() << ',' << toString(hull.capsize().state());
+    for (const auto& gr : groups) csv << ',' << gr.x() << ',' << gr.y() << ',' << gr.z();
+    csv << '\n';
     ++result.rows;
   };
   record();
   nextRow = sc.outputInterval;
   while (water.time() < sc.duration - 1e-9) {
+    environment.update(water.time());
     water.stepWorld(world, std::min(sc.timeStep, sc.duration - water.time()), sc.timeStep);
     if (water.time() >= nextRow - 1e-9) {
       record();
@@ -202,6 +241,9 @@ RunResult runScenario(const Scenario& sc, const std::filesystem::path& out, cons
   result.capsized = hull.capsize().capsized();
   result.events = hull.capsize().events();
   result.simulatedTime = water.time();
+  if (const auto* w = environment.watchEvents()) result.watchEvents = *w;
+  for (int k = 0; k < ScenarioLoads::kGroups; ++k)
+    for (int j = 0; j < 3; ++j) result.loads[k][j] = loadAcc[k][j].statistics();
 
   nlohmann::json j;
   j["scenario"] = sc.name;
@@ -219,6 +261,14 @@ RunResult runScenario(const Scenario& sc, const std::filesystem::path& out, cons
                        {"significant", m.significant},
                        {"unit", i < 3 ? "m" : "deg"}};
   }
+  j["statistics_from_s"] = statisticsFrom;
+  j["loads"] = nlohmann::json::object();
+  const char* const axes[3] = {"x_N", "y_N", "n_Nm"};
+  for (int k = 0; k < ScenarioLoads::kGroups; ++k)
+    for (int a = 0; a < 3; ++a) {
+      const auto& m = result.loads[k][a];
+      j["loads"][ScenarioLoads::kGroupNames[k]][axes[a]] = {{"max", m.max}, {"mean", m.mean}, {"std", m.std}};
+    }
   j["capsized"] = result.capsized;
   j["events"] = nlohmann::json::array();
   for (const auto& e : result.events)
@@ -228,6 +278,17 @@ RunResult runScenario(const Scenario& sc, const std::filesystem::path& out, cons
                            {"cause", toString(e.cause)},
                            {"from", toString(e.from)},
                            {"to", toString(e.to)}});
+  // The DP watch circle's events, in the same list (cause drift-off or returned).
+  for (const auto& e : result.watchEvents) {
+    const bool off = e.kind == WatchCircleEventKind::DriftOff;
+    j["events"].push_back({{"time_s", e.time},
+                           {"cause", off ? "drift-off" : "returned"},
+                           {"from", off ? "inside" : "outside"},
+                           {"to", off ? "outside" : "inside"},
+                           {"distance_m", e.distance},
+                           {"x_m", e.x},
+                           {"y_m", e.y}});
+  }
   std::ofstream(out / "summary.json") << j.dump(2) << '\n';
   return result;
 }

@@ -3,6 +3,7 @@
 // scenario's sea, inside a Bullet world with the hydrodynamics action; the run writes
 // timeseries.csv and summary.json into the output folder.
 #include "demos/scenario/Scenario.h"
+#include "hydro/control/WatchCircle.h"
 #include "hydro/stability/CapsizeDetector.h"
 
 #include <array>
@@ -20,11 +21,16 @@ struct MotionStatistics {
 };
 
 struct RunResult {
-  /// surge, sway, heave (m, of the centre of gravity relative to its start) and roll, pitch, yaw
-  /// (deg), as in timeseries.csv.
+  /// surge, sway, heave (m, of the centre of gravity relative to its start, in the axes of the
+  /// initial heading) and roll, pitch, yaw (deg; yaw as the heading change from the start)
   std::array<MotionStatistics, 6> motions;
   bool capsized = false;
   std::vector<CapsizeEvent> events;
+  /// The DP watch circle's drift-off and return events.
+  std::vector<WatchCircleEvent> watchEvents;
+  /// Statistics of the environment and thrust loads over the statistics window, world axes:
+  /// group (wind, current, drift, dp) x (X N, Y N, yaw moment N m); zero for absent groups.
+  std::array<std::array<MotionStatistics, 3>, 4> loads{};
   double simulatedTime = 0;
   std::size_t rows = 0;
 };

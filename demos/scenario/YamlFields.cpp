@@ -117,6 +117,19 @@ YamlFields YamlFields::map(const std::string& key) {
   return YamlFields(n, file_, keyPath(key));
 }
 
+std::vector<YamlFields> YamlFields::maps(const std::string& key) {
+  const YAML::Node n = get(key);
+  std::vector<YamlFields> out;
+  if (!n) return out;
+  if (!n.IsSequence()) fail(key, "must be a list of maps");
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string item = keyPath(key) + "[" + std::to_string(i) + "]";
+    if (!n[i].IsMap()) throw Error(file_ + ": " + item + ": must be a map of keys");
+    out.emplace_back(n[i], file_, item);
+  }
+  return out;
+}
+
 void YamlFields::rejectUnknownKeys() const {
   if (!node_ || !node_.IsMap()) return;
   for (const auto& kv : node_) {

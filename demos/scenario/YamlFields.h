@@ -27,6 +27,8 @@ public:
   std::optional<std::vector<double>> numbers(const std::string& key, std::size_t n, double min, double max);
   /// A nested map (empty fields when absent).
   YamlFields map(const std::string& key);
+  /// A list of maps (empty when absent); item i's key path is key[i].
+  std::vector<YamlFields> maps(const std::string& key);
   bool has(const std::string& key) const;
 
   /// Throws for every key that no accessor asked for.

@@ -1,0 +1,153 @@
+#include "demos/scenario/ScenarioLoads.h"
+
+#include "hydro/core/Error.h"
+#include "hydro/environment/CrossFlowDrag.h"
+#include "hydro/environment/CurrentDamping.h"
+#include "hydro/environment/CurrentLoad.h"
+#include "hydro/environment/WaveDriftLoad.h"
+#include "hydro/environment/WindLoad.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hullwave::scenario {
+
+HullProfile hullProfile(const TriangleMesh& mesh, const Pose& rest, const Eigen::Vector3d& cog) {
+  HullProfile p;
+  double zmin = 1e300, zmax = -1e300, xmin = 1e300, xmax = -1e300;
+  for (const auto& v : mesh.vertices) {
+    const Eigen::Vector3d w = rest.toWorld(v);
+    zmin = std::min(zmin, w.z()), zmax = std::max(zmax, w.z());
+    xmin = std::min(xmin, w.x()), xmax = std::max(xmax, w.x());
+  }
+  p.draught = std::max(0.0, -zmin);
+  p.freeboard = std::max(0.0, zmax);
+  p.overallLength = xmax - xmin;
+  double ymin = 1e300, ymax = -1e300;
+  p.aft = 1e300, p.fore = -1e300;
+  for (const auto& e : stillWaterWaterline(mesh, rest, cog)) {
+    p.aft = std::min(p.aft, e.midpoint.x()), p.fore = std::max(p.fore, e.midpoint.x());
+    ymin = std::min(ymin, e.midpoint.y()), ymax = std::max(ymax, e.midpoint.y());
+  }
+  p.waterlineLength = p.fore - p.aft;
+  p.waterlineBreadth = ymax - ymin;
+  return p;
+}
+
+ScenarioLoads::ScenarioLoads(const Scenario& sc, HullHydrodynamics& hydro, const TriangleMesh& mesh,
+                             const Pose& rest, const Pose& start, std::shared_ptr<const WaveField> waves)
+    : profile_(hullProfile(mesh, rest, hydro.massProperties().centreOfGravity)),
+      setPoints_(sc.controller.setPoints) {
+  const auto& env = sc.environment;
+  const double rho = waves->settings().density, g = waves->settings().gravity;
+  const HullProfile& p = profile_;
+  if (env.wind.enabled) {
+    WindSettings w;
+    w.meanSpeed = env.wind.speed;
+    w.direction = env.wind.direction;
+    w.height = env.wind.height;
+    w.gusts = env.wind.gusts;
+    w.gustSettings.seed = env.wind.gustSeed.value_or(sc.sea.seed);
+    // Default areas: the hull's own topsides above the still water (no superstructure).
+    w.areas.frontal = env.wind.frontalArea.value_or(p.waterlineBreadth * p.freeboard);
+    w.areas.lateral = env.wind.lateralArea.value_or(p.overallLength * p.freeboard);
+    w.areas.length = env.wind.length.value_or(p.overallLength);
+    if (!(w.areas.frontal > 0 && w.areas.lateral > 0))
+      throw Error(sc.file.string() + ": environment.wind: the hull has no freeboard; give frontal_area_m2 and "
+                                     "lateral_area_m2");
+    const WindCoefficientShape shape{env.wind.coefficients[0], env.wind.coefficients[1], env.wind.coefficients[2]};
+    hydro.addLoad(std::make_shared<WindLoad>(w, defaultWindCoefficients(shape)));
+  }
+  const Eigen::Vector3d currentVelocity =
+      env.current.speed * Eigen::Vector3d(std::cos(env.current.direction), std::sin(env.current.direction), 0.0);
+  const ProjectedAreas underwater{p.waterlineBreadth * p.draught, p.waterlineLength * p.draught,
+                                  p.waterlineLength};
+  if (env.current.enabled && env.current.model == "coefficients") {
+    CurrentSettings c;
+    c.speed = env.current.speed, c.direction = env.current.direction, c.waterDensity = rho;
+    c.areas = underwater;
+    hydro.addLoad(
+        std::make_shared<CurrentLoad>(c, defaultCurrentCoefficients(underwater, env.current.crossFlowDrag)));
+  } else if (env.current.enabled || env.hullDrag) {
+    CrossFlowSettings c;
+    c.currentVelocity = currentVelocity;
+    c.draught = p.draught, c.aft = p.aft, c.fore = p.fore;
+    c.crossFlowDrag = env.current.crossFlowDrag;
+    // Surge: the friction coefficient of the default current table (C_X at alpha = 0) on A_F.
+    c.surgeDrag = defaultCurrentCoefficients(underwater, 1.0).at(0.0).surge * underwater.frontal;
+    c.density = rho;
+    hydro.addLoad(std::make_shared<CrossFlowDrag>(c));
+  }
+  if (env.current.enabled && env.current.speed > 0.0)
+    hydro.addLoad(std::make_shared<CurrentDamping>(hydro.radiation().damping, currentVelocity));
+  if (env.waveDrift != "off") {
+    WaveDriftCoefficients d(stillWaterWaterline(mesh, rest, hydro.massProperties().centreOfGravity), p.draught,
+                            rho, g);
+    WaveDriftSettings s;
+    s.mode = env.waveDrift == "mean" ? WaveDriftMode::Mean : WaveDriftMode::SlowDrift;
+    s.ramp = sc.waveRamp;
+    hydro.addLoad(std::make_shared<WaveDriftLoad>(std::move(d), waves, s));
+  }
+
+  const auto& c = sc.controller;
+  if (c.type == "none") return;
+  const Eigen::Vector3d G0 = start.toWorld(hydro.massProperties().centreOfGravity);
+  const HorizontalPose target = c.target.value_or(HorizontalPose{G0.x(), G0.y(), sc.ship.heading});
+  if (c.type == "spring") {
+    SpringDpSettings s;
+    s.target = target, s.forceGain = c.forceGain, s.momentGain = c.momentGain;
+    spring_ = std::make_shared<SpringDpController>(s);
+    if (c.watchCircle) spring_->setWatchCircle(*c.watchCircle);
+    hydro.addLoad(spring_);
+    return;
+  }
+  const auto& A = hydro.radiation().addedMass;
+  const auto& B = hydro.radiation().damping;
+  const auto& mp = hydro.massProperties();
+  const Eigen::Vector3d M(mp.mass + A(0, 0), mp.mass + A(1, 1), mp.inertia(2, 2) + A(5, 5));
+  const Eigen::Vector3d D(B(0, 0), B(1, 1), B(5, 5));
+  PidDpSettings s = pidDpGains(M, D, c.bandwidth, c.dampingRatio);
+  auto vec = [](const std::array<double, 3>& a) { return Eigen::Vector3d(a[0], a[1], a[2]); };
+  if (c.proportionalGain) s.proportionalGain = vec(*c.proportionalGain);
+  if (c.integralGain) s.integralGain = vec(*c.integralGain);
+  if (c.derivativeGain) s.derivativeGain = vec(*c.derivativeGain);
+  if (c.maximumDemand) s.maximumDemand = vec(*c.maximumDemand);
+  s.target = target;
+  std::shared_ptr<ThrusterAllocation> allocation;
+  if (!c.thrusters.empty()) {
+    try {
+      allocation = std::make_shared<ThrusterAllocation>(c.thrusters);
+    } catch (const Error& e) {
+      throw Error(sc.file.string() + ": controller.thrusters: " + e.what());
+    }
+  }
+  std::optional<WaveFilter> filter;
+  if (c.waveFilterCutoff) filter.emplace(*c.waveFilterCutoff);
+  pid_ = std::make_shared<PidDpController>(s, allocation, filter);
+  if (c.watchCircle) pid_->setWatchCircle(*c.watchCircle);
+  hydro.addLoad(pid_);
+}
+
+void ScenarioLoads::update(double time) {
+  while (nextSetPoint_ < setPoints_.size() && setPoints_[nextSetPoint_].time <= time + 1e-9) {
+    const auto& t = setPoints_[nextSetPoint_++].target;
+    if (spring_) spring_->setTarget(t);
+    if (pid_) pid_->setTarget(t);
+  }
+}
+
+const std::vector<WatchCircleEvent>* ScenarioLoads::watchEvents() const {
+  if (spring_ && spring_->watchCircle()) return &spring_->watchCircle()->events();
+  if (pid_ && pid_->watchCircle()) return &pid_->watchCircle()->events();
+  return nullptr;
+}
+
+int ScenarioLoads::group(const std::string& name) {
+  if (name == "wind") return 0;
+  if (name == "current" || name == "hull-drag" || name == "current-damping") return 1;
+  if (name == "drift") return 2;
+  if (name == "dp") return 3;
+  return -1;
+}
+
+} // namespace hullwave::scenario

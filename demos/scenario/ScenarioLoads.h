@@ -1,0 +1,50 @@
+#pragma once
+// The scenario's environment and controller as LoadModels on a hull (docs/scenario-format.md):
+// wind, current (through the relative velocity: quadratic cross-flow drag and the linear damping),
+// mean or slowly varying wave drift from the same sea, and seed 002's spring law or a PID DP with
+// wave filter, thrusters, watch circle and set-point changes.
+#include "demos/scenario/Scenario.h"
+#include "hydro/control/PidDpController.h"
+#include "hydro/control/SpringDpController.h"
+#include "hydro/forces/HullHydrodynamics.h"
+#include "hydro/hydrostatics/FloatingEquilibrium.h"
+
+#include <memory>
+
+namespace hullwave::scenario {
+
+/// The hull's projected areas and waterline ends at rest, from its mesh (heading axes about G).
+struct HullProfile {
+  double draught = 0.0, freeboard = 0.0; ///< m: keel and deck edge from the still water surface
+  double waterlineLength = 0.0, waterlineBreadth = 0.0, overallLength = 0.0;
+  double aft = 0.0, fore = 0.0; ///< waterline ends along the ship from G, m
+};
+
+HullProfile hullProfile(const TriangleMesh& mesh, const Pose& restPose, const Eigen::Vector3d& centreOfGravity);
+
+class ScenarioLoads {
+public:
+  /// Adds the loads to `hydro`. `restPose`: the hull upright at rest (heading 0); `start`: the pose
+  /// it starts from (the controller's default target).
+  ScenarioLoads(const Scenario& scenario, HullHydrodynamics& hydro, const TriangleMesh& mesh, const Pose& restPose,
+                const Pose& start, std::shared_ptr<const WaveField> waves);
+
+  /// Applies the set-point changes due at time t.
+  void update(double time);
+  /// Watch-circle events of the controller (empty without one).
+  const std::vector<WatchCircleEvent>* watchEvents() const;
+  /// The group of a load name in the outputs: 0 wind, 1 current (and hull drag), 2 drift, 3 dp, -1 other.
+  static int group(const std::string& loadName);
+  static constexpr int kGroups = 4;
+  static constexpr const char* kGroupNames[kGroups] = {"wind", "current", "drift", "dp"};
+  const HullProfile& profile() const { return profile_; }
+
+private:
+  HullProfile profile_;
+  std::shared_ptr<SpringDpController> spring_;
+  std::shared_ptr<PidDpController> pid_;
+  std::vector<SetPointSpec> setPoints_;
+  std::size_t nextSetPoint_ = 0;
+};
+
+} // namespace hullwave::scenario

@@ -1,0 +1,65 @@
+#include "hydro/environment/WaveDriftLoad.h"
+
+#include "hydro/core/Constants.h"
+#include "hydro/core/Error.h"
+#include "hydro/environment/FlowLoad.h"
+
+#include <cmath>
+#include <complex>
+
+namespace hullwave {
+
+WaveDriftLoad::WaveDriftLoad(WaveDriftCoefficients coefficients, std::shared_ptr<const WaveField> waves,
+                             WaveDriftSettings settings)
+    : coefficients_(std::move(coefficients)), waves_(std::move(waves)), settings_(settings) {
+  require(waves_ != nullptr, "wave drift: no wave field");
+  require(std::isfinite(settings_.ramp) && settings_.ramp >= 0.0,
+          "wave drift: ramp " + std::to_string(settings_.ramp) + " s must be >= 0");
+  for (const auto& c : waves_->components()) reflection_.push_back(coefficients_.reflection(c.waveNumber));
+}
+
+Eigen::Vector3d WaveDriftLoad::meanLoad(double heading) const {
+  Eigen::Vector3d f = Eigen::Vector3d::Zero();
+  const auto& comps = waves_->components();
+  for (std::size_t i = 0; i < comps.size(); ++i)
+    f += reflection_[i] * comps[i].amplitude * comps[i].amplitude *
+         coefficients_.shortWaveTabulated(comps[i].direction - heading);
+  return f;
+}
+
+Eigen::Vector3d WaveDriftLoad::headingAxesLoad(double heading, double x, double y, double time) const {
+  const auto& comps = waves_->components();
+  if (settings_.mode == WaveDriftMode::Mean) return meanLoad(heading);
+  std::complex<double> positive[3] = {}, negative[3] = {};
+  for (std::size_t i = 0; i < comps.size(); ++i) {
+    const auto& c = comps[i];
+    const Eigen::Vector3d D = reflection_[i] * coefficients_.shortWaveTabulated(c.direction - heading);
+    const double phi =
+        c.waveNumber * (x * std::cos(c.direction) + y * std::sin(c.direction)) - c.omega * time + c.phase;
+    const std::complex<double> e(std::cos(phi), std::sin(phi));
+    for (int j = 0; j < 3; ++j) {
+      const double s = c.amplitude * std::sqrt(std::abs(D(j)));
+      (D(j) >= 0.0 ? positive[j] : negative[j]) += s * e;
+    }
+  }
+  Eigen::Vector3d f;
+  for (int j = 0; j < 3; ++j) f(j) = std::norm(positive[j]) - std::norm(negative[j]);
+  return f;
+}
+
+Wrench WaveDriftLoad::compute(const RigidBodyState& state, double) {
+  const double psi = headingAngle(state.pose.rotation);
+  const Eigen::Vector3d G = state.centreOfGravityWorld();
+  Eigen::Vector3d f = headingAxesLoad(psi, G.x(), G.y(), state.time);
+  if (settings_.ramp > 0.0 && state.time < settings_.ramp) {
+    const double r = 0.5 * (1.0 - std::cos(kPi * std::max(0.0, state.time) / settings_.ramp));
+    f *= r * r;
+  }
+  const double c = std::cos(psi), s = std::sin(psi);
+  Wrench w;
+  w.force = Eigen::Vector3d(c * f.x() - s * f.y(), s * f.x() + c * f.y(), 0.0);
+  w.moment = Eigen::Vector3d(0.0, 0.0, f.z());
+  return w;
+}
+
+} // namespace hullwave
