@@ -91,8 +91,9 @@ TEST(Cummins, ForcedHarmonicMotionGivesTheWamitCoefficientsBack) {
 }
 
 // An irregular velocity (three incommensurate sines in heave and pitch): the state-space memory
-// force follows the convolution within 2% of the convolution's largest value (the fit's 1% RMS on
-// K, plus the pointwise excess, RMS-weighted by the input).
+// force follows the convolution within 2% of the convolution's largest value (the fit's 0.2% RMS
+// on K and its pointwise excess up to 1.9% of the peak, weighted by the input; measured 0.24% in
+// heave and 0.77% in pitch).
 TEST(Cummins, StateSpacePathFollowsTheConvolution) {
   WamitRadiation r;
   if (!loadFpso(r)) GTEST_SKIP() << "../shared/data/wamit/fpso/fpso.1 absent";

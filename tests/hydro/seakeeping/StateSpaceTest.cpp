@@ -27,19 +27,20 @@ RetardationFunction gaussianCase(double a) {
   return RetardationFunction(w, b, Matrix6::Identity(), s);
 }
 
-// K(t) = (a/sqrt pi) e^{-t^2/4}(1/2 - t^2/4) is not a finite sum of exponentials; a 1% RMS fit
-// (the default tolerance) must be reached within 20 states, and the fitted model's B(w) (its
-// closed-form Laplace transform) must follow a w^2 e^{-w^2} to about the same fraction of max B
-// over the band that holds the energy (the transform of a 1% RMS error over 25 s is bounded by
-// 2/pi... in practice a few per cent of max B; 3% asserted).
+// K(t) = (a/sqrt pi) e^{-t^2/4}(1/2 - t^2/4) is not a finite sum of exponentials; the default
+// 0.2% RMS fit must be reached within 24 states. The fitted model's B(w) (its closed-form Laplace
+// transform) must then follow a w^2 e^{-w^2}: |B_ss - B| = |int (K_ss - K) cos| <= int |K_ss - K|
+// dt <= e K(0) 25 s for an RMS error e over 25 s (Cauchy-Schwarz); K(0) 25 s / max B = 0.28 a 25 /
+// (0.37 a) ~ 19, so 0.2% RMS allows ~4%: 3% asserted on B (measured 0.4%) and on K pointwise
+// (measured 0.5%).
 TEST(StateSpace, FitsTheGaussianKernelWithinTheTolerance) {
   const double a = 1e6;
   const RetardationFunction k = gaussianCase(a);
   const StateSpaceRadiation ss = StateSpaceRadiation::fit(k);
   std::printf("a w^2 exp(-w^2): order %d, RMS error %.2e\n", ss.order(2, 2), ss.fitError(2, 2));
   EXPECT_GT(ss.order(2, 2), 0);
-  EXPECT_LE(ss.order(2, 2), 20);
-  EXPECT_LT(ss.fitError(2, 2), 0.01);
+  EXPECT_LE(ss.order(2, 2), 24);
+  EXPECT_LT(ss.fitError(2, 2), 2e-3);
   EXPECT_EQ(ss.order(0, 0), 0); // zero entries are not fitted
   const double bMax = a * std::exp(-1.0);
   double worst = 0, worstK = 0;
@@ -67,10 +68,12 @@ TEST(StateSpace, SettingsAreChecked) {
 }
 
 // The FPSO (../shared/data/wamit/fpso): every significant entry of K (100 s memory) fitted; the
-// state-space K matches the sampled K that the convolution uses to the fit's RMS tolerance (1%
-// of the entry's peak), pointwise within 5% of the peak (the fit is least squares, not minimax),
-// and its closed-form B(w) reproduces WAMIT's diagonal damping within 5% of max B (the fit error
-// plus the truncation of K at 100 s, which the RMS does not see).
+// state-space K matches the sampled K that the convolution uses to the fit's RMS tolerance (0.2%
+// of the entry's peak; four small couplings stop at up to 0.35% at the 24-state cap, with a
+// warning: 0.4% asserted), pointwise within 2.5% of the peak (least squares, not minimax: measured
+// 1.9% at most), and its closed-form B(w) reproduces WAMIT's heave and pitch damping within 2% of
+// max B (measured 0.5% and 1.1%: the fit error plus the cut of K at 100 s, which the fit does not
+// see).
 TEST(StateSpace, FpsoRetardationFunctionsAreFittedAndMatchTheConvolutionKernel) {
   const auto one = test::sharedData("data/wamit/fpso/fpso.1");
   if (one.empty()) GTEST_SKIP() << "../shared/data/wamit/fpso/fpso.1 absent";
@@ -90,8 +93,8 @@ TEST(StateSpace, FpsoRetardationFunctionsAreFittedAndMatchTheConvolutionKernel) 
         worst = std::max(worst, std::abs(ss.retardation(t)(i, j) - k(t)(i, j)) / peak(i, j));
       std::printf("  K%d%d: %2d states, RMS %.2e, max %.2e of peak\n", i + 1, j + 1, ss.order(i, j),
                   ss.fitError(i, j), worst);
-      EXPECT_LT(ss.fitError(i, j), 0.01);
-      EXPECT_LT(worst, 0.05);
+      EXPECT_LT(ss.fitError(i, j), 0.004);
+      EXPECT_LT(worst, 0.025);
     }
   for (int i : {0, 1, 2, 3, 4, 5}) EXPECT_GT(ss.order(i, i), 0) << "diagonal " << i + 1 << " not fitted";
   for (int i : {2, 4}) {
@@ -99,7 +102,7 @@ TEST(StateSpace, FpsoRetardationFunctionsAreFittedAndMatchTheConvolutionKernel) 
     for (const auto& c : r.periods) bMax = std::max(bMax, c.damping(i, i));
     for (const auto& c : r.periods) worst = std::max(worst, std::abs(ss.damping(c.omega)(i, i) - c.damping(i, i)));
     std::printf("  B%d%d from the state-space model: worst %.2e of max B\n", i + 1, i + 1, worst / bMax);
-    EXPECT_LT(worst / bMax, 0.05);
+    EXPECT_LT(worst / bMax, 0.02);
   }
 }
 
