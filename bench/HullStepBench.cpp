@@ -5,6 +5,7 @@
 // Cases HullStep/<triangles>/<components>: the seed 001 vessel (70 m) at about 1k, 5k and 20k
 // triangles, in calm water (0) or a short-crested JONSWAP sea (Hs 2.5 m, Tp 8 s, ITTC spreading).
 // Counters: ns per triangle, and ns per vertex x component (the wave kernel's share dominates).
+// HullStepDoubleWaves: the same with the double wave kernel.
 #include "hydro/forces/HullHydrodynamics.h"
 #include "hydro/hydrostatics/FloatingEquilibrium.h"
 #include "hydro/waves/SeaState.h"
@@ -36,14 +37,12 @@ void hullStep(benchmark::State& state, Arithmetic arithmetic) {
     sea.components = components;
   }
   if (components == 1) sea.spectrum = "regular";
-  WaveField field = makeWaveField(sea);
-  WaveFieldSettings settings = field.settings();
-  settings.arithmetic = arithmetic;
-  auto waves = std::make_shared<const WaveField>(field.components(), settings);
+  auto waves = std::make_shared<const WaveField>(makeWaveField(sea));
   HullHydrostatics hydrostatics(mesh);
   const double mass = 1025.0 * hydrostatics.evaluate(hydrostatics.poseAtDraft(6.6)).volume;
   const auto mp = MassProperties::fromRadiiOfGyration(mass, {0, 0, 5.5}, {6, 17.5, 17.5});
   HullHydrodynamics hydro(mesh, mp, waves);
+  hydro.pressureModel().setWaveArithmetic(arithmetic);
   RigidBodyState s;
   s.pose = hydrostatics.poseAtDraft(6.6);
   s.centreOfGravity = mp.centreOfGravity;
@@ -63,15 +62,16 @@ void hullStep(benchmark::State& state, Arithmetic arithmetic) {
         points * components * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
+/// The default: the wave kernel in float, positions relative to the hull (FroudeKrylovForce.h).
 void HullStep(benchmark::State& state) {
-  hullStep(state, Arithmetic::Double);
-}
-/// The same with the wave kernel in float (WaveField.h: ~2e-5 m, < 1 Pa within ~150 m of the origin).
-void HullStepFloatWaves(benchmark::State& state) {
   hullStep(state, Arithmetic::Float);
+}
+/// The same with the double wave kernel (cos/exp to ~1e-15), for comparison.
+void HullStepDoubleWaves(benchmark::State& state) {
+  hullStep(state, Arithmetic::Double);
 }
 
 BENCHMARK(HullStep)->ArgsProduct({{1000, 5000, 20000}, {0, 1, 32, 128}})->Unit(benchmark::kMicrosecond);
-BENCHMARK(HullStepFloatWaves)->ArgsProduct({{5000}, {128}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(HullStepDoubleWaves)->ArgsProduct({{5000}, {32, 128}})->Unit(benchmark::kMicrosecond);
 
 } // namespace

@@ -31,6 +31,7 @@ namespace hullwave {
 namespace {
 
 constexpr std::size_t kMaxBlock = 64;       // points per block
+constexpr std::size_t kSub = 8;             // points per sub-block of the pressure pass
 constexpr std::size_t kBufferValues = 8192; // per-block store of a_i cos(phi_i): 64 KiB of doubles
 
 template <class T> struct KernelInput {
@@ -40,30 +41,36 @@ template <class T> struct KernelInput {
   const T* amp;
   const T* exp2kh; // e^{-2kh} per component (0 in deep water)
   const unsigned char* deep;
-  const T* phase0; // eps_i - w_i t, reduced to [-pi, pi]
+  const T* phase0; // eps_i - w_i t (+ k_i . origin), reduced to [-pi, pi]
   std::size_t count;
   T depth; // infinity in deep water
   bool finiteDepth;
   Stretching stretching;
   double rhoG;
+  // Pressure only at the points with z < wetScale * eta (the others get p = 0): the hull-force path.
+  bool wetOnly;
+  double wetScale;
 };
 
 // Elevation and (optionally) total pressure for m <= kMaxBlock points. `buffer` holds count * block
-// values. Points are independent: a point's result does not depend on the block it falls in.
+// values. Points are independent: a point's result does not depend on the block it falls in, nor on
+// whether its neighbours are wet (the wet range only decides what is computed, not how).
 template <class T>
 inline __attribute__((always_inline)) void
 evaluateBlock(const KernelInput<T>& in, std::size_t m, std::size_t block, const double* x, const double* y,
               const double* z, double* etaOut, double* pOut, T* buffer) {
   alignas(64) T xs[kMaxBlock], ys[kMaxBlock], eta[kMaxBlock], zs[kMaxBlock], s[kMaxBlock];
-  for (std::size_t j = 0; j < m; ++j) {
-    xs[j] = static_cast<T>(x[j]);
-    ys[j] = static_cast<T>(y[j]);
+  // Padded to whole sub-blocks (the padding points are computed and discarded).
+  const std::size_t mp = (m + kSub - 1) / kSub * kSub;
+  for (std::size_t j = 0; j < mp; ++j) {
+    xs[j] = j < m ? static_cast<T>(x[j]) : T(0);
+    ys[j] = j < m ? static_cast<T>(y[j]) : T(0);
     eta[j] = T(0);
   }
   for (std::size_t c = 0; c < in.count; ++c) {
     const T kx = in.kx[c], ky = in.ky[c], p0 = in.phase0[c], a = in.amp[c];
     T* term = buffer + c * block;
-    for (std::size_t j = 0; j < m; ++j) {
+    for (std::size_t j = 0; j < mp; ++j) {
       const T t = a * fastmath::cos<T>(kx * xs[j] + ky * ys[j] + p0);
       term[j] = t;
       eta[j] += t;
@@ -74,8 +81,8 @@ evaluateBlock(const KernelInput<T>& in, std::size_t m, std::size_t block, const 
 
   // Stretched vertical coordinate z' (Wheeler 1970): z' = (z - eta) h / (h + eta); deep: z - eta.
   const T h = in.depth;
-  for (std::size_t j = 0; j < m; ++j) {
-    const T zz = static_cast<T>(z[j]);
+  for (std::size_t j = 0; j < mp; ++j) {
+    const T zz = j < m ? static_cast<T>(z[j]) : T(0);
     T zp;
     if (in.stretching == Stretching::Wheeler)
       zp = in.finiteDepth ? (zz - eta[j]) * h / (h + eta[j]) : zz - eta[j];
@@ -85,19 +92,32 @@ evaluateBlock(const KernelInput<T>& in, std::size_t m, std::size_t block, const 
     zs[j] = zp;
     s[j] = T(0);
   }
+  // The range of sub-blocks from the first to the last holding a point that needs its pressure
+  // (one contiguous range keeps the loops below vectorised; sorted points make it tight).
+  std::size_t lo = 0, hi = mp;
+  if (in.wetOnly) {
+    std::size_t first = m, last = 0;
+    for (std::size_t j = 0; j < m; ++j)
+      if (z[j] - in.wetScale * etaOut[j] < 0.0) first = std::min(first, j), last = j;
+    lo = first < m ? first / kSub * kSub : 0;
+    hi = first < m ? (last / kSub + 1) * kSub : 0;
+  }
   for (std::size_t c = 0; c < in.count; ++c) {
     const T k = in.k[c];
     const T* term = buffer + c * block;
     if (in.deep[c]) {
-      for (std::size_t j = 0; j < m; ++j) s[j] += term[j] * fastmath::exp<T>(k * zs[j]);
+      for (std::size_t j = lo; j < hi; ++j) s[j] += term[j] * fastmath::exp<T>(k * zs[j]);
     } else {
       // cosh(k(z'+h)) / cosh(kh) = (e^{kz'} + e^{-k(z'+2h)}) / (1 + e^{-2kh}); exactly 1 at z' = 0.
       const T twoH = T(2) * h, denominator = T(1) + in.exp2kh[c];
-      for (std::size_t j = 0; j < m; ++j)
+      for (std::size_t j = lo; j < hi; ++j)
         s[j] += term[j] * ((fastmath::exp<T>(k * zs[j]) + fastmath::exp<T>(-k * (zs[j] + twoH))) / denominator);
     }
   }
-  for (std::size_t j = 0; j < m; ++j) pOut[j] = in.rhoG * (static_cast<double>(s[j]) - z[j]);
+  for (std::size_t j = 0; j < m; ++j) {
+    const bool needed = !in.wetOnly || z[j] - in.wetScale * etaOut[j] < 0.0;
+    pOut[j] = needed ? in.rhoG * (static_cast<double>(s[j]) - z[j]) : 0.0;
+  }
 }
 
 template <class T>
@@ -107,7 +127,7 @@ inline __attribute__((always_inline)) void evaluatePoints(const KernelInput<T>& 
   alignas(64) T stackBuffer[kBufferValues];
   std::size_t block = kMaxBlock;
   T* buffer = stackBuffer;
-  if (in.count > 0) block = std::clamp<std::size_t>(kBufferValues / in.count / 8 * 8, 8, kMaxBlock);
+  if (in.count > 0) block = std::clamp<std::size_t>(kBufferValues / in.count / kSub * kSub, kSub, kMaxBlock);
   if (in.count * block > kBufferValues) buffer = heapBuffer; // more than kMaxComponentsWithoutAllocation
   for (std::size_t base = 0; base < n; base += block) {
     const std::size_t m = std::min(block, n - base);
@@ -167,6 +187,7 @@ WaveField::WaveField(std::vector<WaveComponent> components, WaveFieldSettings se
     // Horizontal orbit semi-axis at the surface: a coth(kh) (Airy), a in deep water.
     horizontalFactor_[i] = deep_[i] ? c.amplitude : c.amplitude / std::tanh(c.waveNumber * h);
     gerstnerSteepness += c.waveNumber * horizontalFactor_[i];
+    amplitudeSum_ += c.amplitude;
   }
   if (settings_.surface == SurfaceModel::Gerstner)
     require(gerstnerSteepness < 1.0, "Gerstner waves: sum of k a coth(kh) over the components is " +
@@ -247,9 +268,16 @@ Eigen::Vector3d WaveField::surfaceParticle(double x0, double y0, double t) const
 
 void WaveField::evaluate(double t, std::size_t n, const double* x, const double* y, const double* z, double* eta,
                          double* p, bool labelsGiven) const {
+  BatchOptions options;
+  options.arithmetic = settings_.arithmetic;
+  evaluate(t, n, x, y, z, eta, p, labelsGiven, options);
+}
+
+void WaveField::evaluate(double t, std::size_t n, const double* x, const double* y, const double* z, double* eta,
+                         double* p, bool labelsGiven, const BatchOptions& options) const {
   const std::size_t count = components_.size();
-  // Per-call phases eps_i - w_i t, reduced exactly (std::remainder) so the kernel's arguments stay
-  // small even after hours of simulated time.
+  // Per-call phases eps_i - w_i t (+ k_i . o for points relative to o), reduced exactly
+  // (std::remainder) so the kernel's arguments stay small even after hours of simulated time.
   double phaseStack[kMaxComponentsWithoutAllocation];
   float phaseStackF[kMaxComponentsWithoutAllocation];
   std::vector<double> phaseHeap;
@@ -260,19 +288,22 @@ void WaveField::evaluate(double t, std::size_t n, const double* x, const double*
     phaseHeap.resize(count), phaseHeapF.resize(count);
     phase0 = phaseHeap.data(), phase0F = phaseHeapF.data();
   }
+  const bool shifted = options.ox != 0.0 || options.oy != 0.0;
   for (std::size_t c = 0; c < count; ++c) {
-    phase0[c] = std::remainder(phase_[c] - omega_[c] * t, 2.0 * kPi);
+    const double origin = shifted ? kx_[c] * options.ox + ky_[c] * options.oy : 0.0;
+    phase0[c] = shifted ? std::remainder(std::remainder(phase_[c] - omega_[c] * t, 2.0 * kPi) + origin, 2.0 * kPi)
+                        : std::remainder(phase_[c] - omega_[c] * t, 2.0 * kPi);
     phase0F[c] = static_cast<float>(phase0[c]);
   }
   const bool finite = std::isfinite(settings_.depth);
   const double rhoG = settings_.density * settings_.gravity;
-  const bool useFloat = settings_.arithmetic == Arithmetic::Float;
+  const bool useFloat = options.arithmetic == Arithmetic::Float;
   std::vector<double> heapD;
   std::vector<float> heapF;
-  if (count * 8 > kBufferValues) (useFloat ? heapF.resize(count * 8) : heapD.resize(count * 8));
-  const KernelInput<double> inD{kx_.data(),           ky_.data(), k_.data(), amp_.data(),     exp2kh_.data(),
-                                deep_.data(),         phase0,     count,     settings_.depth, finite,
-                                settings_.stretching, rhoG};
+  if (count * kSub > kBufferValues) (useFloat ? heapF.resize(count * kSub) : heapD.resize(count * kSub));
+  const KernelInput<double> inD{kx_.data(),           ky_.data(), k_.data(),       amp_.data(),     exp2kh_.data(),
+                                deep_.data(),         phase0,     count,           settings_.depth, finite,
+                                settings_.stretching, rhoG,       options.wetOnly, options.wetScale};
   const KernelInput<float> inF{kxF_.data(),
                                kyF_.data(),
                                kF_.data(),
@@ -284,7 +315,9 @@ void WaveField::evaluate(double t, std::size_t n, const double* x, const double*
                                static_cast<float>(settings_.depth),
                                finite,
                                settings_.stretching,
-                               rhoG};
+                               rhoG,
+                               options.wetOnly,
+                               options.wetScale};
   auto run = [&](std::size_t m, const double* xs, const double* ys, const double* zs, double* e, double* pr) {
     if (useFloat)
       evaluatePointsFloat(inF, m, xs, ys, zs, e, pr, heapF.data());
@@ -295,13 +328,14 @@ void WaveField::evaluate(double t, std::size_t n, const double* x, const double*
     run(n, x, y, z, eta, p);
     return;
   }
-  // Gerstner: the phases are those of the surface particle above each point (its label).
+  // Gerstner: the phases are those of the surface particle above each point (its label), found
+  // in world coordinates and handed to the kernel relative to the origin again.
   double lx[kMaxBlock], ly[kMaxBlock];
   for (std::size_t base = 0; base < n; base += kMaxBlock) {
     const std::size_t m = std::min(kMaxBlock, n - base);
     for (std::size_t j = 0; j < m; ++j) {
-      const Eigen::Vector2d label = surfaceLabel(x[base + j], y[base + j], t);
-      lx[j] = label.x(), ly[j] = label.y();
+      const Eigen::Vector2d label = surfaceLabel(x[base + j] + options.ox, y[base + j] + options.oy, t);
+      lx[j] = label.x() - options.ox, ly[j] = label.y() - options.oy;
     }
     run(m, lx, ly, z ? z + base : nullptr, eta + base, p ? p + base : nullptr);
   }
@@ -318,6 +352,21 @@ void WaveField::elevationAndPressure(double t, std::span<const double> x, std::s
   require(x.size() == y.size() && x.size() == z.size() && x.size() == eta.size() && x.size() == p.size(),
           "wave field: elevationAndPressure batch spans differ in length");
   evaluate(t, x.size(), x.data(), y.data(), z.data(), eta.data(), p.data(), false);
+}
+
+void WaveField::elevationAndWetPressure(double t, const Eigen::Vector2d& origin, double wetScale,
+                                        Arithmetic arithmetic, std::span<const double> x,
+                                        std::span<const double> y, std::span<const double> z,
+                                        std::span<double> eta, std::span<double> p) const {
+  require(x.size() == y.size() && x.size() == z.size() && x.size() == eta.size() && x.size() == p.size(),
+          "wave field: elevationAndWetPressure batch spans differ in length");
+  require(origin.allFinite() && std::isfinite(wetScale), "wave field: elevationAndWetPressure origin or scale is "
+                                                         "not finite");
+  BatchOptions options;
+  options.ox = origin.x(), options.oy = origin.y();
+  options.wetOnly = true, options.wetScale = wetScale;
+  options.arithmetic = arithmetic;
+  evaluate(t, x.size(), x.data(), y.data(), z.data(), eta.data(), p.data(), false, options);
 }
 
 double WaveField::elevation(double x, double y, double t) const {

@@ -84,6 +84,16 @@ public:
   /// The hot path: surface elevation above (x_j, y_j) and total pressure at (x_j, y_j, z_j).
   void elevationAndPressure(double t, std::span<const double> x, std::span<const double> y,
                             std::span<const double> z, std::span<double> eta, std::span<double> p) const;
+  /// The hull-force path (hydro/forces/FroudeKrylovForce.h): the points are (ox + x_j, oy + y_j, z_j),
+  /// given relative to a horizontal origin o near them, so that the float kernel's phase rounding
+  /// depends on the distance from o, not from the world origin (the kernel adds k_i . o to each
+  /// phase, reduced in double). eta_j everywhere; the total pressure p_j only at the points below the
+  /// surface scaled by `wetScale` (z_j - wetScale * eta_j < 0, the wetted vertices of a hull in a
+  /// ramped sea), p_j = 0 elsewhere: the decay e^{k z'} is not evaluated for dry points.
+  /// `arithmetic` overrides the field's setting for this call.
+  void elevationAndWetPressure(double t, const Eigen::Vector2d& origin, double wetScale, Arithmetic arithmetic,
+                               std::span<const double> x, std::span<const double> y, std::span<const double> z,
+                               std::span<double> eta, std::span<double> p) const;
   /// Particle velocity (u, v, w) and local acceleration du/dt at (x_j, y_j, z_j), stretched as the
   /// pressure. Points above the surface get the values of the stretched field (no clipping).
   void kinematics(double t, std::span<const double> x, std::span<const double> y, std::span<const double> z,
@@ -98,10 +108,20 @@ public:
 
   /// Significant wave height of the discrete sea, 4 sqrt(sum a_i^2 / 2).
   double significantWaveHeight() const;
+  /// Sum of the amplitudes: no crest of the Airy or Gerstner surface is higher (|cos| <= 1).
+  double maximumElevation() const { return amplitudeSum_; }
 
 private:
+  struct BatchOptions {
+    double ox = 0.0, oy = 0.0; ///< the points are relative to (ox, oy)
+    bool wetOnly = false;      ///< pressure only where z - wetScale eta < 0
+    double wetScale = 1.0;
+    Arithmetic arithmetic = Arithmetic::Double;
+  };
   void evaluate(double t, std::size_t n, const double* x, const double* y, const double* z, double* eta, double* p,
                 bool labelsGiven) const;
+  void evaluate(double t, std::size_t n, const double* x, const double* y, const double* z, double* eta, double* p,
+                bool labelsGiven, const BatchOptions& options) const;
 
   std::vector<WaveComponent> components_;
   WaveFieldSettings settings_;
@@ -109,6 +129,7 @@ private:
   std::vector<double> kx_, ky_, k_, omega_, phase_, amp_, horizontalFactor_, exp2kh_;
   std::vector<float> kxF_, kyF_, kF_, ampF_, exp2khF_;
   std::vector<unsigned char> deep_;
+  double amplitudeSum_ = 0.0;
 };
 
 } // namespace hullwave
