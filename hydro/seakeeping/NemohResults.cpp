@@ -132,7 +132,12 @@ double numberAfter(const std::filesystem::path& file, const Zone& z, const std::
   std::smatch m;
   require(std::regex_search(z.title, m, pattern),
           where(file, z.titleLine) + "zone title does not name the " + what + ": " + z.title);
-  return std::stod(m[1]);
+  char* end = nullptr;
+  const std::string text = m[1];
+  const double value = std::strtod(text.c_str(), &end);
+  require(end && *end == '\0' && std::isfinite(value),
+          where(file, z.titleLine) + "the " + what + " '" + text + "' in the zone title is not a number");
+  return value;
 }
 
 bool sameFrequency(double a, double b) {

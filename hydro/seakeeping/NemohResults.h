@@ -4,7 +4,8 @@
 // structures the WAMIT readers fill (WamitOutput.h), so that solveImportedRaos() (ImportedRao.h)
 // and the retardation function (RetardationFunction.h) work on NEMOH data unchanged.
 //
-// Files (NEMOH v2/v3 postProc and mesh output; Tecplot "POINT" zones, dimensional SI values):
+// Files (the layout NEMOH v2's postProc and mesh write, as in LHEEA's sources; Tecplot "POINT"
+// zones, dimensional SI values; a v3 file in the same layout reads the same):
 //   Results/RadiationCoefficients.tec
 //     VARIABLES="w (rad/s)"
 //     "A   1   1" "B   1   1"          one pair of names per force DOF k (body, DOF)

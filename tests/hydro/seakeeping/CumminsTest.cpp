@@ -4,6 +4,8 @@
 #include "hydro/core/Constants.h"
 #include "hydro/core/Error.h"
 #include "hydro/forces/CumminsRadiation.h"
+#include "hydro/forces/ImplicitAddedMass.h"
+#include "hydro/seakeeping/MotionRao.h"
 #include "hydro/seakeeping/WamitOutput.h"
 #include "tests/support/TestHelpers.h"
 
@@ -86,6 +88,60 @@ TEST(Cummins, ForcedHarmonicMotionGivesTheWamitCoefficientsBack) {
         EXPECT_NEAR(m.addedMass, c.addedMass(dof, dof), 0.03 * aInf(dof, dof));
         EXPECT_NEAR(m.energyPerCycle, energy, 0.03 * kPi * a * a * c.omega * bMax);
       }
+    }
+  }
+}
+
+// Cummins' equation in the time domain, (M + A_inf) x'' + int K x' + C x = Re(X e^{i w t}), for
+// the FPSO in head seas (WAMIT's .1, .3 and .hst; mass as in WamitRaoTest, radii about the CoG):
+// A_inf in the implicit solve (implicitAcceleration, as HullHydrodynamics does it), the memory
+// force from the state-space path as an explicit load, symplectic Euler at h = 0.05 s. After
+// 600 s (the memory filled, the transients decayed) the heave and pitch amplitudes over the last
+// four periods must equal the frequency-domain RAOs solveMotionAmplitudes gives with A(w), B(w).
+// Differences: the fit (B within 1.1%, A within 0.3%: StateSpaceTest / above) and the time
+// integration (phase error ~ (w h)^2 / 24 per step); 2% asserted.
+TEST(Cummins, TimeDomainResponseEqualsTheFrequencyDomainRao) {
+  const auto one = test::sharedData("data/wamit/fpso/fpso.1");
+  const auto three = test::sharedData("data/wamit/fpso/fpso.3");
+  const auto hst = test::sharedData("data/wamit/fpso/fpso.hst");
+  if (one.empty() || three.empty() || hst.empty())
+    GTEST_SKIP() << "../shared/data/wamit/fpso/fpso.{1,3,hst} absent";
+  const WamitRadiation r = readWamitRadiation(one);
+  const WamitWaveTable x = readWamitExcitation(three);
+  const Matrix6 c = readWamitHydrostatics(hst);
+  const double mass = 1025.0 * 97960.9;
+  const Eigen::Vector3d cog(0, 0, -1);
+  const Eigen::Matrix3d ig = (mass * Eigen::Vector3d(16.28 * 16.28, 54.0 * 54.0, 54.0 * 54.0)).asDiagonal();
+  const Matrix6 m = rigidBodyMassMatrix(mass, cog, inertiaAboutOrigin(mass, cog, ig));
+  RetardationSettings rs;
+  rs.duration = 100.0;
+  const auto k = std::make_shared<RetardationFunction>(RetardationFunction::fromRadiation(r, rs));
+  CumminsRadiation memory(std::make_shared<StateSpaceRadiation>(StateSpaceRadiation::fit(*k)));
+  const Matrix6& aInf = *r.addedMassInfiniteFrequency;
+  const std::size_t head = x.headingIndex(180.0);
+  for (double period : {10.44, 13.91}) {
+    std::size_t p = 0;
+    while (std::abs(x.periods[p] - period) > 1e-6) ++p;
+    const RadiationCoefficients& rc = r.atPeriod(period);
+    const ComplexVector6 xi = solveMotionAmplitudes(rc.omega, {m, rc.addedMass, rc.damping, c}, x.at(p, head));
+    memory.reset();
+    const double h = 0.05, w = rc.omega;
+    Vector6d pos = Vector6d::Zero(), vel = Vector6d::Zero();
+    double amplitude[6] = {};
+    for (int n = 0; n * h < 600.0; ++n) {
+      const double t = n * h;
+      const Vector6d f = (x.at(p, head) * std::exp(std::complex<double>(0.0, w * t))).real();
+      const Vector6d load = f - memory.memoryForce(t, vel) - c * pos;
+      const Vector6d a = implicitAcceleration(m, aInf, Matrix6d::Zero(), load, vel, h);
+      vel += h * a;
+      pos += h * vel;
+      if (t > 600.0 - 4 * period)
+        for (int d : {2, 4}) amplitude[d] = std::max(amplitude[d], std::abs(pos[d]));
+    }
+    for (int d : {2, 4}) {
+      std::printf("T %.2f s dof %d: time domain %.5e, frequency domain %.5e (%.2e)\n", period, d + 1, amplitude[d],
+                  std::abs(xi[d]), amplitude[d] / std::abs(xi[d]) - 1);
+      EXPECT_NEAR(amplitude[d] / std::abs(xi[d]), 1.0, 0.02) << "period " << period << " dof " << d + 1;
     }
   }
 }
