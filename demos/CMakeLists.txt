@@ -16,3 +16,13 @@ target_link_libraries(hullwave PRIVATE hullwave_scenario hullwave_hydro CLI11::C
 hullwave_warnings(hullwave)
 install(TARGETS hullwave RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/hullwave/scenarios)
+
+# The viewer (`hullwave view`): built when GLFW, OpenGL, Dear ImGui and libpng are found.
+option(HULLWAVE_BUILD_VIEWER "Build the OpenGL viewer behind `hullwave view`" ON)
+if(HULLWAVE_BUILD_VIEWER)
+  add_subdirectory(viewer)
+endif()
+if(TARGET hullwave_viewer)
+  target_link_libraries(hullwave PRIVATE hullwave_viewer)
+  target_compile_definitions(hullwave PRIVATE HULLWAVE_HAVE_VIEWER)
+endif()

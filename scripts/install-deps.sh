@@ -7,6 +7,7 @@ PACKAGES=(
   libeigen3-dev libbullet-dev libbullet-extras-dev libassimp-dev libfcl-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libglfw3-dev libimgui-dev libgl-dev libgl1-mesa-dri libpng-dev xvfb xauth
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

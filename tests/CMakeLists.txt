@@ -29,6 +29,10 @@ hullwave_test_program(cli hullwave_hydro)
 if(TARGET hullwave_plugin)
   hullwave_test_program(plugin hullwave_plugin hullwave_meshgen)
 endif()
+# The viewer's pieces and its headless frame under xvfb-run (built when the viewer is).
+if(TARGET hullwave_viewer)
+  hullwave_test_program(viewer hullwave_viewer)
+endif()
 
 # The C API test, compiled as C (C99), linked against the plug-in.
 if(TARGET hullwave_plugin)
