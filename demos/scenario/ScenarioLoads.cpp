@@ -78,8 +78,17 @@ ScenarioLoads::ScenarioLoads(const Scenario& sc, HullHydrodynamics& hydro, const
     c.density = rho;
     hydro.addLoad(std::make_shared<CrossFlowDrag>(c));
   }
-  if (env.current.enabled && env.current.speed > 0.0)
-    hydro.addLoad(std::make_shared<CurrentDamping>(hydro.radiation().damping, currentVelocity));
+  if (env.current.enabled && env.current.speed > 0.0) {
+    // Only the viscous (horizontal decay) part of the damping acts on the current: the radiation
+    // damping is wave making, which a steady current does not do.
+    const auto& mp = hydro.massProperties();
+    const auto& A = hydro.radiation().addedMass;
+    Matrix6d decay = Matrix6d::Zero();
+    decay(0, 0) = sc.radiation.horizontalDecayRate[0] * (mp.mass + A(0, 0));
+    decay(1, 1) = sc.radiation.horizontalDecayRate[1] * (mp.mass + A(1, 1));
+    decay(5, 5) = sc.radiation.horizontalDecayRate[2] * (mp.inertia(2, 2) + A(5, 5));
+    hydro.addLoad(std::make_shared<CurrentDamping>(decay, currentVelocity));
+  }
   if (env.waveDrift != "off") {
     WaveDriftCoefficients d(stillWaterWaterline(mesh, rest, hydro.massProperties().centreOfGravity), p.draught,
                             rho, g);

@@ -6,7 +6,10 @@
 # the signs of the paper's mean offsets (table 3: surge > 0 small, sway > 0 large) say so.
 name: seed002-torsethaugen
 hull:
-  sidecar: ship_207m_5k.yaml      # meshes/: L 207.21 m, B 36.03 m, T 10 m, 57816 t, seed 002's radii
+  sidecar: ship_207m_5k.yaml      # meshes/: L 207.21 m, B 36.03 m, T 10 m, 57816 t
+  # Seed 002's radii 13.332 / 50.845 / 52.879 m violate I_xx + I_yy >= I_zz (no real body has them):
+  # k_zz is lowered 0.6 % to the largest allowed, sqrt(13.332^2 + 50.845^2) = 52.563 m.
+  radii_of_gyration_m: [13.332, 50.845, 52.563]
 force_model: seed001              # linear strip-wise first-order model (README "Seed 002": why)
 sea:
   spectrum: torsethaugen
