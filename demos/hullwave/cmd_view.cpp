@@ -36,7 +36,7 @@ hullwave::cli::CommandRegistration registration{
        sub.add_option("--warm-up", o->warmUp, "Seconds simulated before the first frame")
            ->check(CLI::Range(0.0, 3600.0));
        sub.add_flag("--no-hud", o->noHud, "Draw the scene without the HUD");
-       return std::function<int()>([o] {
+       return std::function<int()>([o]() -> int {
 #ifdef HULLWAVE_HAVE_VIEWER
          hullwave::viewer::ViewerOptions v;
          v.scenario =
