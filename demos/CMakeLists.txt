@@ -10,9 +10,13 @@ target_compile_definitions(hullwave_scenario PRIVATE
   HULLWAVE_INSTALLED_SCENARIO_DIR="${CMAKE_INSTALL_FULL_DATADIR}/hullwave/scenarios")
 hullwave_warnings(hullwave_scenario)
 
+# Line plots (PNG/SVG with PLplot) for `hullwave run`, `spectrum --plot`, `gz --plot` and the demos.
+add_subdirectory(plots)
+
 file(GLOB HULLWAVE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hullwave/*.cpp)
 add_executable(hullwave ${HULLWAVE_CLI_SOURCES})
-target_link_libraries(hullwave PRIVATE hullwave_scenario hullwave_hydro CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(hullwave PRIVATE hullwave_scenario hullwave_plots hullwave_hydro CLI11::CLI11
+                                       nlohmann_json::nlohmann_json)
 hullwave_warnings(hullwave)
 install(TARGETS hullwave RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/hullwave/scenarios)

@@ -8,6 +8,7 @@ PACKAGES=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libglfw3-dev libimgui-dev libgl-dev libgl1-mesa-dri libpng-dev xvfb xauth
+  libplplot-dev plplot-driver-cairo
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

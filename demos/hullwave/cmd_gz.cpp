@@ -1,13 +1,17 @@
 // `hullwave gz MESH --mass KG --cog X,Y,Z [--heels FROM:TO:STEP] [--fixed-trim]`: the GZ curve at
 // free trim and sinkage (or fixed trim), its characteristic angles and the IMO 2008 IS Code A 2.2
-// general criteria (../shared/DESIGN.md 5.1). Heels in degrees, levers in metres, JSON to stdout.
+// general criteria (../shared/DESIGN.md 5.1). Heels in degrees, levers in metres, JSON to stdout;
+// --plot FILE draws the curve (PNG or SVG).
 #include "demos/hullwave/Command.h"
 #include "demos/hullwave/HydrostaticsJson.h"
 #include "demos/hullwave/MeshOptions.h"
+#include "demos/plots/LinePlot.h"
 #include "hydro/core/Constants.h"
 #include "hydro/stability/GzCurve.h"
 #include "hydro/stability/IntactStabilityCriteria.h"
 
+#include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <optional>
 
@@ -18,7 +22,7 @@ struct Options {
   std::string mesh;
   MeshOptions meshOptions;
   std::optional<double> mass, baseline, floodingAngle;
-  std::string cog, heels = "0:180:1", out;
+  std::string cog, heels = "0:180:1", out, plot;
   double rho = kSeaWaterDensity;
   bool fixedTrim = false;
 };
@@ -27,7 +31,26 @@ nlohmann::json optionalDegrees(const std::optional<double>& radians) {
   return radians ? nlohmann::json(radToDeg(*radians)) : nlohmann::json(nullptr);
 }
 
+/// The GZ curve with the initial slope GM0 phi (reached at 1 rad = 57.3 deg, the textbook
+/// construction) and the maximum and vanishing angle marked.
+void plotGz(const GzCurve& curve, const std::vector<double>& heelDeg, const std::vector<double>& gz,
+            const std::string& mesh, const std::string& file) {
+  plots::LinePlot p("GZ curve of " + std::filesystem::path(mesh).filename().string(), "heel #gf (deg)",
+                    "righting lever GZ (m)");
+  p.line("GZ", heelDeg, gz).zeroLine();
+  const double gm = curve.initialMetacentricHeight;
+  char label[64];
+  std::snprintf(label, sizeof label, "GM#d0#u #gf (GM#d0#u = %.3g m)", gm);
+  p.add({label, {0.0, radToDeg(1.0)}, {0.0, gm}, plots::SeriesStyle::Line, true});
+  p.points("max GZ", {radToDeg(curve.angleOfMaxGz)}, {curve.maxGz});
+  if (curve.angleOfVanishingStability)
+    p.points("vanishing stability", {radToDeg(*curve.angleOfVanishingStability)}, {0.0});
+  p.xRange(heelDeg.front(), std::max(heelDeg.back(), heelDeg.front() + 1.0));
+  p.write(file);
+}
+
 int run(const Options& o) {
+  if (!o.plot.empty()) plots::imageFormatOf(o.plot); // a bad extension fails before the work
   require(o.mass.has_value(), "--mass KG is required");
   require(!o.cog.empty(), "--cog X,Y,Z is required");
   require(std::isfinite(o.rho) && o.rho > 0.0, "--rho must be a positive density in kg/m^3");
@@ -92,6 +115,7 @@ int run(const Options& o) {
     std::cerr << "hullwave gz: IMO criteria not assessed: " << e.what() << '\n';
   }
   writeJson(j, o.out);
+  if (!o.plot.empty()) plotGz(curve, heelDeg, gz, o.mesh, o.plot);
   std::cerr << "GZ of " << o.mesh << ": GM0 " << curve.initialMetacentricHeight << " m, max GZ " << curve.maxGz
             << " m at " << radToDeg(curve.angleOfMaxGz) << " deg\n";
   return 0;
@@ -109,6 +133,7 @@ CommandRegistration registration{
        sub.add_option("--rho", o->rho, "Water density, kg/m^3")->capture_default_str();
        sub.add_option("--baseline", o->baseline, "Mesh z of the baseline (default: the lowest point)");
        sub.add_option("--out", o->out, "Write the JSON here instead of stdout");
+       sub.add_option("--plot", o->plot, "Also draw the GZ curve to FILE (.png or .svg)");
        addMeshOptions(sub, o->meshOptions);
        return std::function<int()>([o] { return run(*o); });
      }}};

@@ -1,8 +1,9 @@
-// hullwave spectrum NAME --hs H --tp T [...] [--omega FROM:TO:STEP] [--json]
+// hullwave spectrum NAME --hs H --tp T [...] [--omega FROM:TO:STEP] [--json] [--plot FILE]
 // CSV omega_rad_s,S_m2s_per_rad on stdout; moments and Hs_m, Tp_s, Tz_s, Tm01_s on stderr (or, with
-// --json, a JSON document on stdout instead of the CSV).
+// --json, a JSON document on stdout instead of the CSV); --plot draws S(w) as PNG or SVG.
 #include "demos/hullwave/Command.h"
 #include "demos/hullwave/WaveOptions.h"
+#include "demos/plots/LinePlot.h"
 #include "hydro/core/Error.h"
 #include "hydro/waves/SpectralMoments.h"
 
@@ -19,6 +20,7 @@ struct Options {
   cli::SpectrumOptions spectrum;
   std::string omega = "0.05:4:0.01";
   bool json = false;
+  std::string plot;
 };
 
 void parseRange(const std::string& text, double& from, double& to, double& step) {
@@ -36,10 +38,13 @@ cli::CommandRegistration reg{
        cli::addSpectrumOptions(sub, o->spectrum);
        sub.add_option("--omega", o->omega, "frequencies FROM:TO:STEP, rad/s");
        sub.add_flag("--json", o->json, "print the moments as JSON on stdout instead of CSV");
+       sub.add_option("--plot", o->plot, "also draw S(w) over the --omega range to FILE (.png or .svg)");
        return std::function<int()>([o] {
+         if (!o->plot.empty()) plots::imageFormatOf(o->plot); // a bad extension fails before any output
          const auto s = cli::makeSpectrum(o->spectrum);
          double from, to, step;
          parseRange(o->omega, from, to, step);
+         const long n = std::lround(std::floor((to - from) / step + 1e-9));
          const SpectralMoments m = spectralMoments(*s);
          nlohmann::json j{{"spectrum", s->name()},
                           {"m0", m.m0},
@@ -54,12 +59,21 @@ cli::CommandRegistration reg{
                           {"Tm01_s", m.meanPeriod()},
                           {"bandwidth", m.bandwidth()},
                           {"spectral_width", m.spectralWidth()}};
+         if (!o->plot.empty()) {
+           std::vector<double> w, S;
+           for (long i = 0; i <= n; ++i) w.push_back(from + i * step), S.push_back(s->density(w.back()));
+           char title[160];
+           std::snprintf(title, sizeof title, "%s spectrum: H#ds#u %.3g m, T#dp#u %.3g s, T#dz#u %.3g s",
+                         s->name().c_str(), m.significantWaveHeight(), m.peakPeriod(), m.zeroCrossingPeriod());
+           plots::LinePlot p(title, "wave frequency #gw (rad/s)", "S(#gw) (m#u2#d s/rad)");
+           p.line(s->name(), w, S);
+           p.write(o->plot);
+         }
          if (o->json) {
            std::cout << j.dump(2) << '\n';
            return 0;
          }
          std::cout << "omega_rad_s,S_m2s_per_rad\n";
-         const long n = std::lround(std::floor((to - from) / step + 1e-9));
          char line[64];
          for (long i = 0; i <= n; ++i) {
            const double w = from + i * step;
