@@ -1,0 +1,21 @@
+# Seed 001 (Chen et al. 2012): the 70 m, 6000 t ship at zero speed.
+# Transverse waves (seed 001 section 3.3): the same wave travelling toward +y, across the
+# ship from starboard (relative heading 90 deg).
+# The same case runs with force_model seed001 and pressure (docs/force-models.md).
+name: seed001-transverse-pressure
+hull:
+  sidecar: vessel_70m_5k.yaml     # from meshes/: L 70 m, B 17 m, T 6.6 m, 5992 t
+force_model: pressure                  # hydrostatics + Froude-Krylov on the exactly clipped hull
+sea:
+  spectrum: regular
+  height_m: 1.9                   # amplitude 0.95 m, seed 001 table 1
+  period_s: 8.0
+  direction_deg: 90
+ship:
+  heading_deg: 0
+  speed_m_s: 0
+radiation:
+  method: estimate
+duration_s: 80
+time_step_s: 0.02
+output_interval_s: 0.05
