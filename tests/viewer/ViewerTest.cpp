@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <iomanip>
 #include <iostream>
 #include <iterator>
 #include <set>
@@ -116,17 +117,21 @@ TEST(LiveScenario, BargeAtRestHasItsWaterlinePerimeterAndBuoyancyEqualToWeight) 
   double perimeter = 0;
   for (std::size_t i = 0; i + 1 < segments.size(); i += 2) perimeter += (segments[i + 1] - segments[i]).norm();
   // Wall-sided box floating level: the waterline is the rectangle 2 (L + B) = 80 m; a residual
-  // heel or trim phi lengthens it by O(phi^2), far below 1 mm.
-  EXPECT_NEAR(perimeter, 80.0, 1e-3);
+  // heel or trim phi lengthens it by O(phi^2) (measured: 80 m to 12 digits); 1 micrometre.
+  EXPECT_NEAR(perimeter, 80.0, 1e-6);
   // At rest the pressure force balances the weight and the arrows' sum is (nearly) zero: what is
-  // left is the settling motion after one second, measured 1e-4 of the weight or less.
+  // left is the equilibrium solver's residual and one second of settling (measured 1.6e-8 of the
+  // weight); 1e-5 leaves room for other platforms' rounding, far below any visible arrow.
   const auto arrows = forceArrows(run.hydrodynamics(), s, run.waves().settings().gravity);
   ASSERT_GE(arrows.size(), 4u);
   EXPECT_EQ(arrows.front().label, "weight");
   EXPECT_EQ(arrows[1].label, "pressure");
-  EXPECT_NEAR(arrows[1].force.z() / run.weight(), 1.0, 2e-3);
+  EXPECT_NEAR(arrows[1].force.z() / run.weight(), 1.0, 1e-5);
   EXPECT_EQ(arrows.back().label, "sum");
-  EXPECT_LT(arrows.back().force.norm() / run.weight(), 2e-3);
+  std::cerr << std::setprecision(12) << "waterline " << perimeter << " m, pressure/weight "
+            << arrows[1].force.z() / run.weight() << ", |sum|/weight " << arrows.back().force.norm() / run.weight()
+            << '\n';
+  EXPECT_LT(arrows.back().force.norm() / run.weight(), 1e-5);
   std::vector<Eigen::Vector3d> lines;
   appendArrowLines(arrows[1], run.weight(), 5.0, lines);
   ASSERT_EQ(lines.size(), 10u); // shaft and four head strokes
