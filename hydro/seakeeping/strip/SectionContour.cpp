@@ -1,0 +1,105 @@
+// Section contour panels; method in SectionContour.h.
+#include "hydro/seakeeping/strip/SectionContour.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hullwave::seakeeping {
+namespace {
+
+struct CutPoint {
+  double y, h;
+};
+
+} // namespace
+
+double SectionContour::area() const {
+  // Divergence theorem on the closed half section with the field (y, 0): area = oint y n_y dl; the
+  // centre plane (y = 0) and the waterline (n_y = 0) add nothing. Doubled for both halves.
+  double a = 0.0;
+  for (const auto& p : panels) a += p.midpoint().x() * p.normal.x() * p.length();
+  return 2.0 * a;
+}
+
+SectionContour cutSectionContour(const TriangleMesh& hull, const Pose& pose, double xs, double width,
+                                 int minPanels) {
+  SectionContour out;
+  out.x = xs;
+  out.width = width;
+  const Eigen::RowVector3d heightRow = pose.rotation.toRotationMatrix().row(2);
+  out.waterlineZ =
+      std::abs(heightRow.z()) > 1e-12 ? -(heightRow.x() * xs + pose.position.z()) / heightRow.z() : 0.0;
+  auto height = [&](const Eigen::Vector3d& p) { return heightRow.dot(p) + pose.position.z(); };
+
+  std::vector<SectionPanel> raw;
+  double girth = 0.0;
+  for (std::size_t t = 0; t < hull.triangles.size(); ++t) {
+    const auto& tri = hull.triangles[t];
+    CutPoint c[2];
+    int found = 0;
+    for (int e = 0; e < 3 && found < 2; ++e) {
+      const Eigen::Vector3d& p = hull.vertices[tri[e]];
+      const Eigen::Vector3d& q = hull.vertices[tri[(e + 1) % 3]];
+      if ((p.x() >= xs) == (q.x() >= xs)) continue;
+      const double u = (xs - p.x()) / (q.x() - p.x());
+      const double hp = height(p), hq = height(q);
+      c[found++] = {p.y() + u * (q.y() - p.y()), hp + u * (hq - hp)};
+    }
+    if (found != 2) continue;
+    const Eigen::Vector3d n = hull.areaVector(t);
+    // Orient so that the outward normal lies to the right of start -> end (counter-clockwise contour).
+    if ((c[1].h - c[0].h) * n.y() - (c[1].y - c[0].y) * n.z() < 0.0) std::swap(c[0], c[1]);
+    // Clip to the water (h <= 0) and to the port half (y >= 0).
+    auto clip = [](CutPoint& a, CutPoint& b, auto value) {
+      const double va = value(a), vb = value(b);
+      if (va > 0.0 && vb > 0.0) return false;
+      if (va > 0.0 || vb > 0.0) {
+        const double s = va / (va - vb);
+        const CutPoint m{a.y + s * (b.y - a.y), a.h + s * (b.h - a.h)};
+        (va > 0.0 ? a : b) = m;
+      }
+      return true;
+    };
+    if (!clip(c[0], c[1], [](const CutPoint& p) { return p.h; })) continue;
+    if (!clip(c[0], c[1], [](const CutPoint& p) { return -p.y; })) continue;
+    SectionPanel panel;
+    panel.start = {c[0].y, std::min(0.0, c[0].h)};
+    panel.end = {c[1].y, std::min(0.0, c[1].h)};
+    const Eigen::Vector2d d = panel.end - panel.start;
+    const double len = d.norm();
+    if (!(len > 0.0)) continue;
+    panel.normal = Eigen::Vector2d(d.y(), -d.x()) / len; // right of the direction: outward
+    raw.push_back(panel);
+    girth += len;
+  }
+  if (raw.empty()) return out;
+
+  const double tiny = 1e-9 * girth;
+  const double maxLength = girth / std::max(1, minPanels);
+  for (const auto& p : raw) {
+    const double len = p.length();
+    if (len < tiny) continue;
+    const int pieces = std::max(1, static_cast<int>(std::ceil(len / maxLength - 1e-9)));
+    for (int k = 0; k < pieces; ++k) {
+      SectionPanel q = p;
+      q.start = p.start + (p.end - p.start) * (static_cast<double>(k) / pieces);
+      q.end = p.start + (p.end - p.start) * (static_cast<double>(k + 1) / pieces);
+      out.panels.push_back(q);
+    }
+  }
+
+  // Waterline points away from the centre plane: panel ends on h = 0 with y > 0, merged when closer
+  // than 1e-6 of the girth.
+  std::vector<double> waterline;
+  for (const auto& p : out.panels)
+    for (const Eigen::Vector2d& e : {p.start, p.end})
+      if (std::abs(e.y()) <= 1e-9 * girth && e.x() > 1e-6 * girth) {
+        bool seen = false;
+        for (double w : waterline) seen = seen || std::abs(w - e.x()) < 1e-6 * girth;
+        if (!seen) waterline.push_back(e.x());
+      }
+  if (waterline.size() == 1) out.halfBreadth = waterline.front();
+  return out;
+}
+
+} // namespace hullwave::seakeeping

@@ -1,0 +1,177 @@
+// Two-dimensional sections of strip theory (hydro/seakeeping/strip/): the complex exponential
+// integral, and Frank's close-fit method against exact limits of the semicircle and the rectangle.
+#include "hydro/core/Constants.h"
+#include "hydro/core/Error.h"
+#include "hydro/seakeeping/strip/CloseFitSection.h"
+#include "hydro/seakeeping/strip/ExponentialIntegral.h"
+#include "tests/support/TestHelpers.h"
+
+#include <cmath>
+#include <gtest/gtest.h>
+
+namespace hullwave::seakeeping {
+namespace {
+
+// Port half of a contour given as points from the waterline (y > 0, z = 0) to the keel (y = 0),
+// each edge split into `perEdge` panels. Normals point out of the body (to the right of the path
+// when the contour runs from the waterline down to the keel in (y, z)).
+SectionContour contour(const std::vector<Eigen::Vector2d>& points, int perEdge) {
+  SectionContour s;
+  s.halfBreadth = points.front().x();
+  for (std::size_t e = 0; e + 1 < points.size(); ++e)
+    for (int k = 0; k < perEdge; ++k) {
+      SectionPanel p;
+      p.start = points[e] + (points[e + 1] - points[e]) * (static_cast<double>(k) / perEdge);
+      p.end = points[e] + (points[e + 1] - points[e]) * (static_cast<double>(k + 1) / perEdge);
+      const Eigen::Vector2d d = p.end - p.start;
+      // Path goes from the waterline clockwise-down: the outward normal is to the left, (-dz, dy).
+      p.normal = Eigen::Vector2d(-d.y(), d.x()).normalized();
+      s.panels.push_back(p);
+    }
+  return s;
+}
+
+SectionContour semicircle(double R, int panels) {
+  std::vector<Eigen::Vector2d> pts;
+  for (int i = 0; i <= panels; ++i) {
+    const double t = kPi / 2.0 * i / panels;
+    pts.emplace_back(R * std::cos(t), -R * std::sin(t));
+  }
+  return contour(pts, 1);
+}
+
+SectionContour rectangle(double B, double T, int perEdge) {
+  return contour({{B / 2, 0.0}, {B / 2, -T}, {0.0, -T}}, perEdge);
+}
+
+TEST(ExponentialIntegral, MatchesAbramowitzAndStegun) {
+  // A&S table 5.1: E1(1) = 0.219383934; E1(i) = -Ci(1) + i (Si(1) - pi/2) with Ci(1) = 0.337403923,
+  // Si(1) = 0.946083070 (A&S 5.1.40, table 5.1); E1(-2 + i0) = -Ei(2) - i pi, Ei(2) = 4.954234356.
+  // Tolerance 1e-8: the tables' 9 digits.
+  const auto a = exponentialIntegral({1.0, 0.0});
+  EXPECT_NEAR(a.real(), 0.219383934, 1e-8);
+  EXPECT_NEAR(a.imag(), 0.0, 1e-12);
+  const auto b = exponentialIntegral({0.0, 1.0});
+  EXPECT_NEAR(b.real(), -0.337403923, 1e-8);
+  EXPECT_NEAR(b.imag(), 0.946083070 - kPi / 2.0, 1e-8);
+  const auto c = exponentialIntegral({-2.0, 0.0});
+  EXPECT_NEAR(c.real(), -4.954234356, 1e-8);
+  EXPECT_NEAR(c.imag(), -kPi, 1e-8);
+}
+
+TEST(ExponentialIntegral, BranchesJoinAtRadiusTwelve) {
+  // The series (|z| <= 12) and the continued fraction / asymptotic series (|z| > 12) describe the
+  // same analytic function: across |z| = 12 the scaled F = e^z E1 changes by O(dz |F'|) only.
+  // Tolerance: 2e-5 relative, the asymptotic series' truncation error at |z| = 12 (header).
+  for (double angle : {0.0, 0.5, 1.2, 2.0, 2.8, kPi}) {
+    const std::complex<double> dir = std::polar(1.0, angle);
+    const auto inside =
+        scaledExponentialIntegral(11.999999 * dir + std::complex<double>(0, angle == kPi ? 0.0 : 0.0));
+    const auto outside = scaledExponentialIntegral(12.000001 * dir);
+    EXPECT_NEAR(std::abs(outside - inside) / std::abs(inside), 0.0, 2e-5) << "arg z = " << angle;
+  }
+}
+
+double heaveScale(double R) {
+  return kSeaWaterDensity * kPi * R * R / 2.0;
+}
+
+TEST(CloseFitSection, SemicircleHeaveAddedMassTendsToTheRigidLidValue) {
+  // As w -> inf the free surface becomes phi = 0 and the double body (a circle) translates:
+  // a33 -> rho pi R^2 / 2 (Lewis 1929; Ursell 1949's high-frequency limit). At w^2 R / g = 200 the
+  // remainder is O(g / (w^2 R)); 24 panels resolve the circle to 0.3 % (Frank 1967's own check).
+  // Tolerance 2 %.
+  const double R = 1.0, w = std::sqrt(200.0 * kStandardGravity / R);
+  const auto s = solveCloseFitSection(semicircle(R, 24), w);
+  EXPECT_NEAR(s.addedMass(1, 1) / heaveScale(R), 1.0, 0.02);
+}
+
+TEST(CloseFitSection, RectangleHeaveAddedMassTendsToTheSquareInInfiniteFluid) {
+  // B/T = 2: at w -> inf the double body is a square of side B moving normal to a side; DNV-RP-C205
+  // (2010) table A-1 gives C_A = 1.51 on A_R = pi (B/2)^2 for the square, so the half below the
+  // water has a33 = 1.51 rho pi B^2 / 8 = 1.51 rho pi T^2 / 2. Tolerance 3 %: the corner
+  // singularity of the flow converges slowly with constant-strength panels (10 per edge here).
+  const double T = 1.0, B = 2.0, w = std::sqrt(200.0 * kStandardGravity / (B / 2));
+  const auto s = solveCloseFitSection(rectangle(B, T, 10), w);
+  EXPECT_NEAR(s.addedMass(1, 1) / (kSeaWaterDensity * kPi * B * B / 8.0), 1.51, 0.03 * 1.51);
+}
+
+TEST(CloseFitSection, LowFrequencyHeaveDampingFollowsHaskind) {
+  // Haskind (Newman 1977, ch. 6.18, in two dimensions): the heave exciting force of waves from one
+  // side is |X3| = rho g Abar / k, Abar the amplitude ratio of the waves the section radiates, and
+  // the energy flux gives b33 = rho g^2 Abar^2 / w^3. As w -> 0, X3 -> rho g B (Froude-Krylov), so
+  // Abar -> k B and b33 / (rho pi R^2 / 2 w) -> 8 / pi for the semicircle. At k R = 0.01 the next
+  // order is O(k R ln k R) ~ 5 %; tolerance 8 %.
+  const double R = 1.0, xi = 0.01, w = std::sqrt(xi * kStandardGravity / R);
+  const auto s = solveCloseFitSection(semicircle(R, 24), w);
+  const double abar =
+      std::sqrt(s.damping(1, 1) * w * w * w / (kSeaWaterDensity * kStandardGravity * kStandardGravity));
+  EXPECT_NEAR(abar / (2.0 * xi), 1.0, 0.08);
+}
+
+TEST(CloseFitSection, SemicircleConvergesWithPanelsAndTheLidChangesNothingAwayFromIrregularFrequencies) {
+  // The exterior solution is unique: with and without Ohmatsu's lid, at w^2 R / g = 1 (below the
+  // semicircle's first irregular frequency), a33 and b33 agree within 1.5 % at 24 panels, and 24
+  // panels are within 1.5 % of 96 (measured: a33 / (rho pi R^2 / 2) = 0.613 / 0.616 / 0.607,
+  // b33 / (rho pi R^2 w / 2) = 0.394 / 0.400 / 0.396 for no lid / lid / 96 panels).
+  const double R = 1.0, w = std::sqrt(kStandardGravity / R);
+  CloseFitOptions plain;
+  plain.irregularFrequencyLid = false;
+  const auto lid = solveCloseFitSection(semicircle(R, 24), w);
+  const auto noLid = solveCloseFitSection(semicircle(R, 24), w, plain);
+  const auto fine = solveCloseFitSection(semicircle(R, 96), w);
+  EXPECT_NEAR(lid.addedMass(1, 1) / noLid.addedMass(1, 1), 1.0, 0.015);
+  EXPECT_NEAR(lid.damping(1, 1) / noLid.damping(1, 1), 1.0, 0.015);
+  EXPECT_NEAR(lid.addedMass(1, 1) / fine.addedMass(1, 1), 1.0, 0.015);
+  EXPECT_NEAR(lid.damping(1, 1) / fine.damping(1, 1), 1.0, 0.015);
+}
+
+TEST(CloseFitSection, DampingIsPositiveAndSwayRollCouplingIsReciprocal) {
+  // Radiation carries energy away: b22, b33, b44 > 0 at every frequency. Green's reciprocity:
+  // a24 = a42 and b24 = b42 (Newman 1977, ch. 6.17); computed here from two different potentials
+  // (sway on the roll normal, roll on the sway normal), they agree to the discretisation: 1 % with
+  // 16 panels an edge (the corner's singular flow is the slowest part to converge).
+  const SectionContour s = rectangle(2.0, 1.0, 16);
+  for (double xi : {0.1, 0.5, 1.0, 2.0, 4.0}) {
+    const double w = std::sqrt(xi * kStandardGravity);
+    const auto r = solveCloseFitSection(s, w);
+    EXPECT_GT(r.damping(0, 0), 0.0) << xi;
+    EXPECT_GT(r.damping(1, 1), 0.0) << xi;
+    EXPECT_GT(r.damping(2, 2), 0.0) << xi;
+    const double scaleA = std::max(std::abs(r.addedMass(0, 2)), 1e-3 * r.addedMass(0, 0));
+    EXPECT_NEAR(r.addedMass(0, 2), r.addedMass(2, 0), 0.01 * scaleA) << xi;
+    const double scaleB = std::max(std::abs(r.damping(0, 2)), 1e-3 * r.damping(0, 0));
+    EXPECT_NEAR(r.damping(0, 2), r.damping(2, 0), 0.01 * scaleB) << xi;
+  }
+}
+
+TEST(CloseFitSection, LidRemovesTheFirstIrregularFrequencyOfTheRectangle) {
+  // The interior Dirichlet problem of a B x T rectangle has eigenfrequencies nu = (n pi / B)
+  // coth(n pi T / B) (CloseFitSection.h); at n = 1 the plain source method's heave added mass is
+  // spoilt. With Ohmatsu's lid the curve through nu_1 is smooth: the value at nu_1 lies within 2 %
+  // of the mean of its neighbours at nu_1 (1 -+ 3 %) (the curve's own curvature there is below 0.5 %).
+  const double B = 2.0, T = 1.0;
+  const double nu = kPi / B / std::tanh(kPi * T / B);
+  const SectionContour s = rectangle(B, T, 8);
+  auto a33 = [&](double f, bool lid) {
+    CloseFitOptions o;
+    o.irregularFrequencyLid = lid;
+    return solveCloseFitSection(s, std::sqrt(f * nu * kStandardGravity), o).addedMass(1, 1);
+  };
+  const double mid = a33(1.0, true), mean = 0.5 * (a33(0.97, true) + a33(1.03, true));
+  EXPECT_NEAR(mid / mean, 1.0, 0.02);
+  const double plainMid = a33(1.0, false), plainMean = 0.5 * (a33(0.97, false) + a33(1.03, false));
+  std::printf(
+      "rectangle B/T = 2 at the first irregular frequency: lid %.4f, no lid %.4f (mid / mean of neighbours)\n",
+      mid / mean, plainMid / plainMean);
+}
+
+TEST(CloseFitSection, BadInputIsAnError) {
+  EXPECT_NE(test::errorOf([] { solveCloseFitSection(semicircle(1, 8), 0.0); }).find("must be > 0"),
+            std::string::npos);
+  EXPECT_NE(test::errorOf([] { solveCloseFitSection(SectionContour{}, 1.0); }).find("no immersed panels"),
+            std::string::npos);
+}
+
+} // namespace
+} // namespace hullwave::seakeeping
