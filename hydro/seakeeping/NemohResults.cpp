@@ -4,11 +4,12 @@
 #include "hydro/core/Constants.h"
 #include "hydro/core/Error.h"
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <regex>
+#include <optional>
 #include <sstream>
 
 namespace hullwave {
@@ -51,6 +52,31 @@ bool startsWithZone(const std::string& text) {
   return p != std::string::npos && (text.compare(p, 4, "Zone") == 0 || text.compare(p, 4, "ZONE") == 0);
 }
 
+// The number after the first `word` in `text` (spaces and one '=' skipped), or nothing.
+std::optional<double> numberAfterWord(const std::string& text, const std::string& word) {
+  const auto p = text.find(word);
+  if (p == std::string::npos) return std::nullopt;
+  std::size_t q = p + word.size();
+  while (q < text.size() && (text[q] == ' ' || text[q] == '\t')) ++q;
+  if (q < text.size() && text[q] == '=') ++q;
+  char* end = nullptr;
+  const char* begin = text.c_str() + q;
+  const double value = std::strtod(begin, &end);
+  if (end == begin || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+// The point count of a zone title: the number after "I=" where I starts a word ("...,I= 41,F=POINT").
+std::optional<double> pointCount(const std::string& title) {
+  for (std::size_t p = title.find('I'); p != std::string::npos; p = title.find('I', p + 1)) {
+    if (p > 0 && std::isalnum(static_cast<unsigned char>(title[p - 1]))) continue;
+    std::size_t q = p + 1;
+    while (q < title.size() && title[q] == ' ') ++q;
+    if (q < title.size() && title[q] == '=') return numberAfterWord(title.substr(p + 1), "");
+  }
+  return std::nullopt;
+}
+
 // One Tecplot POINT zone: its title line, declared point count and data lines.
 struct Zone {
   std::string title;
@@ -70,14 +96,6 @@ TecFile readTec(const std::filesystem::path& file, const std::string& pairName, 
   std::ifstream in(file);
   require(in.good(), file.string() + ": cannot open " + what + " file");
   TecFile tec;
-  std::string pattern(1, '"');
-  for (char c : pairName) { // the name literally (escape the parenthesis of "abs(F")
-    if (c == '(' || c == ')') pattern.push_back('\\');
-    pattern.push_back(c);
-  }
-  pattern.append(R"(\s*(\d+)\s+(\d+)\s*\)?")"); // ends with the closing quote
-  const std::regex name(pattern);
-  const std::regex points(R"(\bI\s*=\s*(\d+))");
   std::string text;
   std::size_t lineNumber = 0;
   while (std::getline(in, text)) {
@@ -86,8 +104,7 @@ TecFile readTec(const std::filesystem::path& file, const std::string& pairName, 
       Zone z;
       z.title = text;
       z.titleLine = lineNumber;
-      std::smatch m;
-      if (std::regex_search(text, m, points)) z.declaredPoints = std::stol(m[1]);
+      if (const auto n = pointCount(text)) z.declaredPoints = long(*n);
       tec.zones.push_back(std::move(z));
       continue;
     }
@@ -97,9 +114,11 @@ TecFile readTec(const std::filesystem::path& file, const std::string& pairName, 
       continue;
     }
     if (!tec.zones.empty()) continue; // stray text inside zones is ignored
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), name); it != std::sregex_iterator(); ++it) {
-      const int body = std::stoi((*it)[1]);
-      const int dof = std::stoi((*it)[2]);
+    const std::string key = "\"" + pairName;
+    for (auto p = text.find(key); p != std::string::npos; p = text.find(key, p + 1)) {
+      std::istringstream numbers(text.substr(p + key.size()));
+      int body = 0, dof = 0;
+      if (!(numbers >> body >> dof)) continue; // not a "name body DOF" variable
       require(body == 1, where(file, lineNumber) + "variable of body " + std::to_string(body) +
                              ": only single-body NEMOH runs (body 1) are read");
       require(dof >= 1 && dof <= 6,
@@ -127,17 +146,11 @@ TecFile readTec(const std::filesystem::path& file, const std::string& pairName, 
   return tec;
 }
 
-// The integer or number after `key` in a zone title, or throws naming the line.
-double numberAfter(const std::filesystem::path& file, const Zone& z, const std::regex& pattern, const char* what) {
-  std::smatch m;
-  require(std::regex_search(z.title, m, pattern),
-          where(file, z.titleLine) + "zone title does not name the " + what + ": " + z.title);
-  char* end = nullptr;
-  const std::string text = m[1];
-  const double value = std::strtod(text.c_str(), &end);
-  require(end && *end == '\0' && std::isfinite(value),
-          where(file, z.titleLine) + "the " + what + " '" + text + "' in the zone title is not a number");
-  return value;
+// The number after `word` in a zone title, or throws naming the line.
+double numberAfter(const std::filesystem::path& file, const Zone& z, const std::string& word, const char* what) {
+  const auto value = numberAfterWord(z.title, word);
+  require(value.has_value(), where(file, z.titleLine) + "zone title does not name the " + what + ": " + z.title);
+  return *value;
 }
 
 bool sameFrequency(double a, double b) {
@@ -155,14 +168,12 @@ std::size_t indexOf(std::vector<double>& list, double v) {
 
 WamitRadiation readNemohRadiation(const std::filesystem::path& file) {
   const TecFile tec = readTec(file, "A", "NEMOH RadiationCoefficients.tec");
-  const std::regex motion(R"(DoF\s*(\d+))");
-  const std::regex body(R"(body\s*(\d+))");
   WamitRadiation result;
   std::vector<double> omegas;
   for (const Zone& z : tec.zones) {
-    require(numberAfter(file, z, body, "body (\"Motion of body 1 in DoF j\")") == 1.0,
+    require(numberAfter(file, z, "body", "body (\"Motion of body 1 in DoF j\")") == 1.0,
             where(file, z.titleLine) + "only single-body NEMOH runs (body 1) are read");
-    const double dof = numberAfter(file, z, motion, "radiating DOF (\"Motion of body 1 in DoF j\")");
+    const double dof = numberAfter(file, z, "DoF", "radiating DOF (\"Motion of body 1 in DoF j\")");
     require(dof >= 1 && dof <= 6,
             where(file, z.titleLine) + "radiating DOF " + std::to_string(int(dof)) + " is not in 1..6");
     const int j = int(dof) - 1;
@@ -183,12 +194,11 @@ WamitRadiation readNemohRadiation(const std::filesystem::path& file) {
 
 WamitWaveTable readNemohExcitation(const std::filesystem::path& file) {
   const TecFile tec = readTec(file, "abs(F", "NEMOH ExcitationForce.tec");
-  const std::regex beta(R"(beta\s*=\s*([-+0-9.eEdD]+))");
   WamitWaveTable table;
   std::vector<double> omegas;
   std::vector<std::pair<std::pair<std::size_t, std::size_t>, ComplexVector6>> values;
   for (const Zone& z : tec.zones) {
-    const double heading = numberAfter(file, z, beta, "heading (\"Excitation force - beta = ...\")");
+    const double heading = numberAfter(file, z, "beta", "heading (\"Excitation force - beta = ...\")");
     std::size_t h = table.headings.size();
     for (std::size_t k = 0; k < table.headings.size(); ++k)
       if (std::abs(table.headings[k] - heading) < 1e-9) h = k;
