@@ -97,7 +97,7 @@ WaveComponent component(double a, double omega, double direction, double phase) 
 // gravity, exactly (Faltinsen 1990 eq. 5.50 with T_12 = D); its mean is the mean drift D (a1^2 + a2^2).
 TEST(WaveDriftLoad, NewmanTwoComponentsIsTheClosedForm) {
   const double L = 100, B = 20, T = 5;
-  const double w1 = 2.2, w2 = 2.3, a1 = 1.0, a2 = 0.6, e1 = 0.4, e2 = 2.0;
+  const double w1 = 6.4, w2 = 6.5, a1 = 1.0, a2 = 0.6, e1 = 0.4, e2 = 2.0;
   ASSERT_GT(w1 * w1 / kG * T, 20.0);
   const WaveDriftLoad load(boxDrift(L, B, T), waves({component(a1, w1, 0, e1), component(a2, w2, 0, e2)}));
   const double D = 0.5 * kRho * kG * B;
@@ -115,7 +115,8 @@ TEST(WaveDriftLoad, NewmanTwoComponentsIsTheClosedForm) {
 // D^2 [(sum a_i^2)^2 - sum a_i^4] (each pair i < j contributes (2 a_i a_j)^2 / 2), which tends to
 // mean^2 as N grows: the exponential distribution of the squared envelope of a Gaussian narrow-band
 // sea (Pinkster 1980). A record of 4e5 s holds ~ 4e5 * 0.1 / (2 pi) = 6000 periods of the band width
-// 0.1 rad/s: the sample mean and variance converge to 2 % (measured 0.3 % and 0.9 %).
+// 0.1 rad/s: the sample mean and variance are within 2 % of their limits. All frequencies here
+// are short waves for the 5 m draught (kT >= 20: R^2 = 1 to 1e-15).
 TEST(WaveDriftLoad, NarrowBandSlowDriftMeanAndVarianceAreTheClosedForms) {
   const double L = 100, B = 20, T = 5;
   std::mt19937_64 rng(7);
@@ -124,7 +125,7 @@ TEST(WaveDriftLoad, NarrowBandSlowDriftMeanAndVarianceAreTheClosedForms) {
   double s2 = 0, s4 = 0;
   const int N = 24;
   for (int i = 0; i < N; ++i) {
-    const double w = 2.2 + 0.1 * (i + u(rng)) / N, a = 0.2 + 0.1 * u(rng);
+    const double w = 6.4 + 0.1 * (i + u(rng)) / N, a = 0.2 + 0.1 * u(rng);
     comps.push_back(component(a, w, 0.0, 2 * kPi * u(rng)));
     s2 += a * a, s4 += a * a * a * a;
   }
@@ -148,7 +149,7 @@ TEST(WaveDriftLoad, NarrowBandSlowDriftMeanAndVarianceAreTheClosedForms) {
 // The mean mode and the slow drift agree in the mean, and the load turns with the ship: a ship
 // heading +y in waves toward +y has them from astern, pushing it ahead, i.e. toward +y.
 TEST(WaveDriftLoad, TurnsWithTheShipAndMeanModeIsConstant) {
-  const auto sea = waves({component(1.0, 2.2, 0.5 * kPi, 0.0)});
+  const auto sea = waves({component(1.0, 6.4, 0.5 * kPi, 0.0)});
   WaveDriftSettings mean;
   mean.mode = WaveDriftMode::Mean;
   WaveDriftLoad load(boxDrift(100, 20, 5), sea, mean);
