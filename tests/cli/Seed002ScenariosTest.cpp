@@ -26,20 +26,26 @@ std::string scenario(const std::string& spectrum) {
 
 class Seed002Scenario : public testing::TestWithParam<const char*> {};
 
-// Each spectrum's scenario runs; the ship starts on its target (120, 80) heading 90 deg, so after
-// 20 s (the waves still ramping in over 3 Tp = 33 s) it is within metres of it, and every load group
-// of the study is present: wind, current, drift and the spring DP.
+// Each spectrum's scenario runs; the ship starts on its target (120, 80) heading 90 deg and stays
+// inside its 30 m watch circle over the first 20 s (the seed 001 force model does not ramp its
+// waves in, so the beam swell's first-order sway starts at once: 14.7 m measured for the Gaussian
+// swell, a few metres for the others), the heading within 5 deg, and every load group of the study
+// is present: wind (gusts), current (toward 180 deg: negative x), drift and the spring DP.
 TEST_P(Seed002Scenario, RunsForTwentySeconds) {
   const auto dir = temporaryDirectory();
   const auto r = runCli("run '" + scenario(GetParam()) + "' --duration 20 --out '" + dir.string() + "' --quiet");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto j = nlohmann::json::parse(slurp(dir / "summary.json"));
   EXPECT_EQ(j["scenario"], std::string("seed002-") + GetParam());
-  EXPECT_LT(std::abs(j["sway"]["max"].get<double>()), 5.0);
+  EXPECT_LT(std::abs(j["sway"]["max"].get<double>()), 30.0);
   EXPECT_LT(std::abs(j["yaw"]["max"].get<double>()), 5.0);
   EXPECT_GT(j["loads"]["wind"]["x_N"]["std"].get<double>() + j["loads"]["wind"]["y_N"]["std"].get<double>(), 0.0);
   EXPECT_LT(j["loads"]["current"]["x_N"]["mean"].get<double>(), 0.0); // toward 180 deg
   EXPECT_NE(j["loads"]["dp"]["x_N"]["std"].get<double>(), 0.0);
+  EXPECT_NE(j["loads"]["drift"]["x_N"]["std"].get<double>(), 0.0);
+  bool driftOff = false;
+  for (const auto& e : j["events"]) driftOff = driftOff || e["cause"] == "drift-off";
+  EXPECT_FALSE(driftOff);
   const std::string csv = slurp(dir / "timeseries.csv");
   EXPECT_NE(csv.find("dp_x_N,dp_y_N,dp_n_Nm"), std::string::npos);
 }
