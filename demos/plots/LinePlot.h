@@ -28,6 +28,9 @@ struct Series {
   std::vector<double> x, y;
   SeriesStyle style = SeriesStyle::Line;
   bool dashed = false;
+  int colour = -1; ///< index into the series palette; -1: the next one in turn
+  /// A reference line (e.g. a paper's value): drawn in grey, takes no colour from the data.
+  bool reference = false;
 };
 
 class LinePlot {

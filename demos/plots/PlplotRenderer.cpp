@@ -75,12 +75,15 @@ void drawPanel(const LinePlot& p) {
   std::vector<const char*> texts, symbols;
   int index = 0;
   for (const auto& s : p.series()) {
-    const int colour = kSeriesColourBase + index++ % kSeriesColours;
+    const int colour = s.reference     ? 1
+                       : s.colour >= 0 ? kSeriesColourBase + s.colour % kSeriesColours
+                                       : kSeriesColourBase + index++ % kSeriesColours;
     plcol0(colour);
     const bool drawLine = s.style != SeriesStyle::Points, drawPoints = s.style != SeriesStyle::Line;
     if (drawLine) {
       pllsty(s.dashed ? 2 : 1);
-      plwidth(1.6);
+      plwidth(s.reference ? 1.2 : 1.6);
+      if (s.reference) plcol0(1);
       plline(PLINT(s.x.size()), s.x.data(), s.y.data());
       pllsty(1);
     }
