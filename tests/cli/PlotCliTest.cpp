@@ -141,3 +141,18 @@ TEST(PlotCli, RunTableOfSeveralScenarios) {
   EXPECT_LT(headRoll, 0.01 * beamRoll);
   EXPECT_EQ(t.text("capsized")[0], "false");
 }
+
+TEST(PlotCli, PlotColumnsOfACsv) {
+  const auto dir = temporaryDirectory();
+  const auto csv = writeFile(dir, "t.csv", "t_s,roll_deg,pitch_deg\n0,0,1\n1,2,0\n2,0,-1\n3,-2,0\n4,0,1\n");
+  const auto r = runCli("plot " + quoted(csv) + " --y roll_deg,pitch_deg --stack --hline='-1,1;0.5' --out " +
+                        quoted(dir / "p.png"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  expectPicture(dir / "p.png", 900, 540);
+  const auto missing = runCli("plot " + quoted(csv) + " --y heave_m --out " + quoted(dir / "q.png"));
+  EXPECT_EQ(missing.exitCode, 2);
+  EXPECT_NE(missing.err.find("no column 'heave_m'"), std::string::npos) << missing.err;
+  const auto bad = runCli("plot " + quoted(csv) + " --y roll_deg --out " + quoted(dir / "q.bmp"));
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.err.find("unsupported extension '.bmp'"), std::string::npos) << bad.err;
+}
