@@ -143,12 +143,15 @@ RunResult runScenario(const Scenario& sc, const std::filesystem::path& out, cons
     const double omegaRef = sc.sea.tp > 0 ? 2 * kPi / sc.sea.tp : 0.5;
     hydro.setPressureIntegration(false);
     // Its radiation is at the peak frequency; the scenario's horizontal decay (the low-frequency
-    // viscous drag of surge, sway and yaw) is added as for the other models.
+    // viscous drag of surge, sway and yaw) is added as for the other models, except in surge under
+    // way, where the calm-water resistance below is the surge drag.
     RadiationCoefficients r = model->radiationCoefficients(omegaRef);
     Matrix6d M = Matrix6d::Zero();
     M.topLeftCorner<3, 3>() = mp.mass * Eigen::Matrix3d::Identity();
     M.bottomRightCorner<3, 3>() = mp.inertia;
-    addHorizontalDecay(sc.radiation, M, r);
+    RadiationSpec decay = sc.radiation;
+    if (sc.ship.speed > 0) decay.horizontalDecayRate[0] = 0.0;
+    addHorizontalDecay(decay, M, r);
     hydro.setRadiation(r);
     hydro.addLoad(std::make_shared<HeadTransverseDecompositionLoad>(model, waves));
   }
