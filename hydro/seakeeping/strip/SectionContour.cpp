@@ -99,6 +99,50 @@ SectionContour cutSectionContour(const TriangleMesh& hull, const Pose& pose, dou
         if (!seen) waterline.push_back(e.x());
       }
   if (waterline.size() == 1) out.halfBreadth = waterline.front();
+
+  // A fine mesh gives far more segments than the source method needs (its cost grows as the square):
+  // chain them from the waterline point and merge runs into about 2 minPanels panels of equal
+  // girth, each from its first start to its last end. Left as it is when the chain does not take in
+  // every segment (twin hulls, a section not cut as one contour).
+  const std::size_t target = static_cast<std::size_t>(2 * std::max(1, minPanels));
+  if (out.halfBreadth > 0.0 && out.panels.size() > 2 * target) {
+    std::vector<SectionPanel> chain;
+    std::vector<bool> used(out.panels.size(), false);
+    Eigen::Vector2d at(out.halfBreadth, 0.0);
+    const double tol = 1e-6 * girth;
+    for (;;) {
+      std::size_t next = out.panels.size();
+      for (std::size_t i = 0; i < out.panels.size() && next == out.panels.size(); ++i)
+        if (!used[i] && (out.panels[i].start - at).norm() < tol) next = i;
+      if (next == out.panels.size()) break;
+      used[next] = true;
+      chain.push_back(out.panels[next]);
+      at = out.panels[next].end;
+    }
+    if (chain.size() == out.panels.size()) {
+      double total = 0.0;
+      for (const auto& p : chain) total += p.length();
+      std::vector<SectionPanel> merged;
+      double run = 0.0;
+      Eigen::Vector2d start = chain.front().start;
+      for (std::size_t i = 0; i < chain.size(); ++i) {
+        run += chain[i].length();
+        if (run >= total / static_cast<double>(target) * (1.0 - 1e-9) || i + 1 == chain.size()) {
+          SectionPanel q;
+          q.start = start;
+          q.end = chain[i].end;
+          const Eigen::Vector2d d = q.end - q.start;
+          if (d.norm() > tiny) {
+            q.normal = Eigen::Vector2d(d.y(), -d.x()) / d.norm();
+            merged.push_back(q);
+          }
+          start = chain[i].end;
+          run = 0.0;
+        }
+      }
+      out.panels = std::move(merged);
+    }
+  }
   return out;
 }
 
