@@ -113,12 +113,13 @@ SectionContour cutSectionContour(const TriangleMesh& hull, const Pose& pose, dou
     for (;;) {
       std::size_t next = out.panels.size();
       for (std::size_t i = 0; i < out.panels.size() && next == out.panels.size(); ++i)
-        if (!used[i] && (out.panels[i].start - at).norm() < tol) next = i;
+        if (!used[i] && (out.panels[i].end - at).norm() < tol) next = i;
       if (next == out.panels.size()) break;
       used[next] = true;
       chain.push_back(out.panels[next]);
-      at = out.panels[next].end;
+      at = out.panels[next].start; // counter-clockwise panels end at the waterline: walk back
     }
+    std::reverse(chain.begin(), chain.end());
     if (chain.size() == out.panels.size()) {
       double total = 0.0;
       for (const auto& p : chain) total += p.length();
