@@ -64,22 +64,29 @@ struct Influence {
   Complex dy = 0.0, dz = 0.0;
 };
 
-// int over the segment A-B of G = ln r1 + ln r2 + Gw at the field point P.
-// `selfNormal`: P is this segment's midpoint, on the side of that normal.
-Influence segmentInfluence(const Eigen::Vector2d& P, const Eigen::Vector2d& A, const Eigen::Vector2d& B,
-                           const Eigen::Vector2d* selfNormal, double nu) {
-  Influence f;
+struct RankineInfluence {
+  double potential = 0.0;
+  Eigen::Vector2d gradient = Eigen::Vector2d::Zero();
+};
+
+// int over the segment A-B of ln r1 + ln r2 (the source and its image above the free surface) at the
+// field point P, in closed form. `selfNormal`: P is this segment's midpoint, on the side of that normal.
+RankineInfluence rankineInfluence(const Eigen::Vector2d& P, const Eigen::Vector2d& A, const Eigen::Vector2d& B,
+                                  const Eigen::Vector2d* selfNormal) {
   const LogIntegral direct = logSegmentIntegral(P, A, B, selfNormal);
   const Eigen::Vector2d Ai(A.x(), -A.y()), Bi(B.x(), -B.y());
   // A lid panel (on z = 0) is its own image.
   const bool imageOnSegment = selfNormal != nullptr && std::abs(A.y()) + std::abs(B.y()) == 0.0;
   const LogIntegral image = logSegmentIntegral(P, Ai, Bi, imageOnSegment ? selfNormal : nullptr);
-  f.potential = direct.value + image.value;
-  f.dy = direct.gradient.x() + image.gradient.x();
-  f.dz = direct.gradient.y() + image.gradient.y();
-  // Gw is smooth on the scale of the panel: one midpoint sample when P is more than 4 panel lengths
-  // away, two Gauss points within 4, four within 1.5 (relative error below 1e-4 for the first two
-  // rules at those distances: the integrand's derivatives scale as (L / d)^n).
+  return {direct.value + image.value, direct.gradient + image.gradient};
+}
+
+// int over the segment A-B of the regular wave part Gw at the field point P. Gw is smooth on the
+// scale of the panel: one midpoint sample when P is more than 4 panel lengths away, two Gauss points
+// within 4, four within 1.5 (relative error below 1e-4 for the first two rules at those distances:
+// the integrand's derivatives scale as (L / d)^n).
+Influence waveInfluence(const Eigen::Vector2d& P, const Eigen::Vector2d& A, const Eigen::Vector2d& B, double nu) {
+  Influence f;
   const double L = (B - A).norm();
   const double d = (P - 0.5 * (A + B)).norm();
   auto add = [&](double s, double weight) {
@@ -100,56 +107,107 @@ Influence segmentInfluence(const Eigen::Vector2d& P, const Eigen::Vector2d& A, c
   return f;
 }
 
-struct Source {
-  Eigen::Vector2d a, b;
+using Source = CloseFitRankineSystem::Source;
+
+Eigen::Vector2d mirrored(const Eigen::Vector2d& p) {
+  return {-p.x(), p.y()};
+}
+
+// Collocation point, its normal and the side its own panel's singular integral is taken from.
+struct Collocation {
+  Eigen::Vector2d point, normal, side;
 };
+
+Collocation collocation(const SectionContour& section, const CloseFitRankineSystem& r, int i) {
+  const Source& row = r.sources[static_cast<std::size_t>(i)];
+  const Eigen::Vector2d P = 0.5 * (row.a + row.b);
+  // Rows: body midpoints (dphi/dn on the fluid side), lid midpoints (dphi/dz on the interior side,
+  // below the lid).
+  if (i < r.bodyPanels) {
+    const Eigen::Vector2d& n = section.panels[static_cast<std::size_t>(i)].normal;
+    return {P, n, n};
+  }
+  return {P, Eigen::Vector2d(0.0, 1.0), Eigen::Vector2d(0.0, -1.0)};
+}
 
 } // namespace
 
-SectionRadiation solveCloseFitSection(const SectionContour& section, double omega, const CloseFitOptions& o) {
-  require(std::isfinite(omega) && omega > 0.0,
-          "close-fit section: frequency " + std::to_string(omega) + " rad/s must be > 0");
-  require(section.immersed(),
-          "close-fit section at x = " + std::to_string(section.x) + " m has no immersed panels");
-  const double nu = omega * omega / o.gravity;
+CloseFitRankineSystem closeFitRankineSystem(const SectionContour& section, const CloseFitOptions& o) {
+  if (!section.immersed())
+    throw Error("close-fit section at x = " + std::to_string(section.x) + " m has no immersed panels");
   const auto& panels = section.panels;
-  const int nb = static_cast<int>(panels.size());
-
+  CloseFitRankineSystem r;
+  r.bodyPanels = static_cast<int>(panels.size());
+  const int nb = r.bodyPanels;
   // Sources: the body panels, then the lid panels on the interior waterline.
-  std::vector<Source> sources;
-  for (const auto& p : panels) sources.push_back({p.start, p.end});
-  int nl = 0;
+  for (const auto& p : panels) r.sources.push_back({p.start, p.end});
   if (o.irregularFrequencyLid && section.halfBreadth > 0.0) {
     double girth = 0.0;
     for (const auto& p : panels) girth += p.length();
-    nl = std::max(2, static_cast<int>(std::lround(section.halfBreadth / (girth / nb))));
+    const int nl = std::max(2, static_cast<int>(std::lround(section.halfBreadth / (girth / nb))));
     for (int l = 0; l < nl; ++l)
-      sources.push_back({{section.halfBreadth * l / nl, 0.0}, {section.halfBreadth * (l + 1) / nl, 0.0}});
+      r.sources.push_back({{section.halfBreadth * l / nl, 0.0}, {section.halfBreadth * (l + 1) / nl, 0.0}});
   }
-  const int n = nb + nl;
-
-  // Rows: body midpoints (dphi/dn on the fluid side), lid midpoints (dphi/dz on the interior side,
-  // below the lid). Even (heave) and odd (sway, roll) parity in one pass: the influence of panel j
-  // plus or minus that of its mirror.
-  const Eigen::Vector2d up(0.0, 1.0), down(0.0, -1.0);
-  Eigen::MatrixXcd even(n, n), odd(n, n), potEven(nb, n), potOdd(nb, n);
+  const int n = static_cast<int>(r.sources.size());
+  // Even (heave) and odd (sway, roll) parity in one pass: the influence of panel j plus or minus
+  // that of its mirror.
+  r.normalEven.resize(n, n);
+  r.normalOdd.resize(n, n);
+  r.potentialEven.resize(nb, n);
+  r.potentialOdd.resize(nb, n);
   for (int i = 0; i < n; ++i) {
-    const bool body = i < nb;
-    const Source& row = sources[static_cast<std::size_t>(i)];
-    const Eigen::Vector2d P = 0.5 * (row.a + row.b);
-    const Eigen::Vector2d& nrm = body ? panels[static_cast<std::size_t>(i)].normal : up;
-    const Eigen::Vector2d& side = body ? nrm : down;
+    const Collocation c = collocation(section, r, i);
     for (int j = 0; j < n; ++j) {
-      const Source& s = sources[static_cast<std::size_t>(j)];
-      const Influence direct = segmentInfluence(P, s.a, s.b, i == j ? &side : nullptr, nu);
-      const Influence mirror = segmentInfluence(P, {-s.a.x(), s.a.y()}, {-s.b.x(), s.b.y()}, nullptr, nu);
-      const Complex dn = direct.dy * nrm.x() + direct.dz * nrm.y();
-      const Complex mn = mirror.dy * nrm.x() + mirror.dz * nrm.y();
-      even(i, j) = dn + mn;
-      odd(i, j) = dn - mn;
-      if (body) {
-        potEven(i, j) = direct.potential + mirror.potential;
-        potOdd(i, j) = direct.potential - mirror.potential;
+      const Source& s = r.sources[static_cast<std::size_t>(j)];
+      const RankineInfluence direct = rankineInfluence(c.point, s.a, s.b, i == j ? &c.side : nullptr);
+      const RankineInfluence mirror = rankineInfluence(c.point, mirrored(s.a), mirrored(s.b), nullptr);
+      const double dn = direct.gradient.dot(c.normal), mn = mirror.gradient.dot(c.normal);
+      r.normalEven(i, j) = dn + mn;
+      r.normalOdd(i, j) = dn - mn;
+      if (i < nb) {
+        r.potentialEven(i, j) = direct.potential + mirror.potential;
+        r.potentialOdd(i, j) = direct.potential - mirror.potential;
+      }
+    }
+  }
+  return r;
+}
+
+SectionRadiation solveCloseFitSection(const SectionContour& section, double omega, const CloseFitOptions& o) {
+  if (!(std::isfinite(omega) && omega > 0.0))
+    throw Error("close-fit section: frequency " + std::to_string(omega) + " rad/s must be > 0");
+  return solveCloseFitSection(section, closeFitRankineSystem(section, o), omega, o);
+}
+
+SectionRadiation solveCloseFitSection(const SectionContour& section, const CloseFitRankineSystem& rankine,
+                                      double omega, const CloseFitOptions& o) {
+  // The messages are built only on failure: this runs once per section and frequency.
+  if (!(std::isfinite(omega) && omega > 0.0))
+    throw Error("close-fit section: frequency " + std::to_string(omega) + " rad/s must be > 0");
+  if (!section.immersed() || rankine.bodyPanels != static_cast<int>(section.panels.size()))
+    throw Error("close-fit section at x = " + std::to_string(section.x) +
+                " m: no immersed panels, or a Rankine system built for another section");
+  const double nu = omega * omega / o.gravity;
+  const auto& panels = section.panels;
+  const int nb = rankine.bodyPanels;
+  const int n = static_cast<int>(rankine.sources.size());
+
+  // The Rankine part from the precomputed system, plus the wave part at this frequency.
+  Eigen::MatrixXcd even = rankine.normalEven.cast<Complex>(), odd = rankine.normalOdd.cast<Complex>();
+  Eigen::MatrixXcd potEven = rankine.potentialEven.cast<Complex>(), potOdd = rankine.potentialOdd.cast<Complex>();
+  for (int i = 0; i < n; ++i) {
+    const Collocation c = collocation(section, rankine, i);
+    for (int j = 0; j < n; ++j) {
+      const Source& s = rankine.sources[static_cast<std::size_t>(j)];
+      const Influence direct = waveInfluence(c.point, s.a, s.b, nu);
+      const Influence mirror = waveInfluence(c.point, mirrored(s.a), mirrored(s.b), nu);
+      const Complex dn = direct.dy * c.normal.x() + direct.dz * c.normal.y();
+      const Complex mn = mirror.dy * c.normal.x() + mirror.dz * c.normal.y();
+      even(i, j) += dn + mn;
+      odd(i, j) += dn - mn;
+      if (i < nb) {
+        potEven(i, j) += direct.potential + mirror.potential;
+        potOdd(i, j) += direct.potential - mirror.potential;
       }
     }
   }
@@ -167,9 +225,9 @@ SectionRadiation solveCloseFitSection(const SectionContour& section, double omeg
   const Eigen::PartialPivLU<Eigen::MatrixXcd> luEven(even), luOdd(odd);
   const Eigen::VectorXcd sigmaEven = luEven.solve(rhsEven);
   const Eigen::MatrixXcd sigmaOdd = luOdd.solve(rhsOdd);
-  require(sigmaEven.allFinite() && sigmaOdd.allFinite(),
-          "close-fit section at x = " + std::to_string(section.x) +
-              " m: singular source system at w = " + std::to_string(omega) + " rad/s");
+  if (!(sigmaEven.allFinite() && sigmaOdd.allFinite()))
+    throw Error("close-fit section at x = " + std::to_string(section.x) +
+                " m: singular source system at w = " + std::to_string(omega) + " rad/s");
 
   SectionRadiation out;
   out.omega = omega;

@@ -34,6 +34,7 @@
 
 #include <Eigen/Core>
 #include <complex>
+#include <vector>
 
 namespace hullwave::seakeeping {
 
@@ -52,8 +53,29 @@ struct CloseFitOptions {
   bool irregularFrequencyLid = true; ///< Ohmatsu's interior-waterline condition
 };
 
+/// The frequency-independent part of a section's source system: the panels (body, then lid), and
+/// the closed-form ln r1 + ln r2 influences, even and odd, normal derivative and potential. Built once
+/// per section and reused at every frequency (it is about a third of a solve's cost).
+struct CloseFitRankineSystem {
+  struct Source {
+    Eigen::Vector2d a, b;
+  };
+  std::vector<Source> sources; ///< body panels, then the lid panels
+  int bodyPanels = 0;
+  Eigen::MatrixXd normalEven, normalOdd;       ///< n x n: d/dn_i of the panel-j influence +- its mirror
+  Eigen::MatrixXd potentialEven, potentialOdd; ///< bodyPanels x n
+};
+
+/// Throws Error for a section without panels.
+CloseFitRankineSystem closeFitRankineSystem(const SectionContour& section, const CloseFitOptions& options = {});
+
 /// Throws Error for omega <= 0 or a section without panels.
 SectionRadiation solveCloseFitSection(const SectionContour& section, double omega,
                                       const CloseFitOptions& options = {});
+
+/// The same with the section's Rankine system built beforehand by closeFitRankineSystem (with the
+/// same options).
+SectionRadiation solveCloseFitSection(const SectionContour& section, const CloseFitRankineSystem& rankine,
+                                      double omega, const CloseFitOptions& options = {});
 
 } // namespace hullwave::seakeeping

@@ -17,7 +17,7 @@ std::complex<double> seriesE1(std::complex<double> z) {
     term *= -z / static_cast<double>(n); // (-z)^n / n!
     const std::complex<double> add = term / static_cast<double>(n);
     sum += add;
-    if (std::abs(add) < 1e-17 * std::abs(sum)) break;
+    if (std::norm(add) < 1e-34 * std::norm(sum)) break; // |add| < 1e-17 |sum|, without square roots
   }
   return -kEulerGamma - std::log(z) - sum;
 }
@@ -35,7 +35,7 @@ std::complex<double> continuedFractionF(std::complex<double> z) {
     c = b + a / c;
     const std::complex<double> delta = c * d;
     h *= delta;
-    if (std::abs(delta - 1.0) < 1e-15) break;
+    if (std::norm(delta - 1.0) < 1e-30) break; // |delta - 1| < 1e-15
   }
   return h;
 }
@@ -60,7 +60,7 @@ std::complex<double> asymptoticF(std::complex<double> z) {
 } // namespace
 
 std::complex<double> scaledExponentialIntegral(std::complex<double> z) {
-  const double r = std::abs(z);
+  const double r = std::sqrt(std::norm(z)); // |z| without hypot's overflow care: |z| < 1e150 here
   const bool nearNegativeAxis = z.real() < 0.0 && std::abs(z.imag()) <= 0.5 * std::abs(z.real());
   if (r <= 12.0 || (nearNegativeAxis && r <= 40.0)) return std::exp(z) * seriesE1(z);
   if (!nearNegativeAxis) return continuedFractionF(z);

@@ -111,9 +111,17 @@ SectionContour cutSectionContour(const TriangleMesh& hull, const Pose& pose, dou
     Eigen::Vector2d at(out.halfBreadth, 0.0);
     const double tol = 1e-6 * girth;
     for (;;) {
+      // The nearest unused end, not the first within the tolerance: a sliver panel (a cut through
+      // a vertex just below the waterline) would otherwise be stepped over and break the chain.
       std::size_t next = out.panels.size();
-      for (std::size_t i = 0; i < out.panels.size() && next == out.panels.size(); ++i)
-        if (!used[i] && (out.panels[i].end - at).norm() < tol) next = i;
+      double nearest = tol;
+      for (std::size_t i = 0; i < out.panels.size(); ++i) {
+        const double d = (out.panels[i].end - at).norm();
+        if (!used[i] && d < nearest) {
+          nearest = d;
+          next = i;
+        }
+      }
       if (next == out.panels.size()) break;
       used[next] = true;
       chain.push_back(out.panels[next]);

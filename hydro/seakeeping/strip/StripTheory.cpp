@@ -87,6 +87,10 @@ StripTheory::StripTheory(const TriangleMesh& hull, const MassProperties& mass, c
   }
   require(!sections_.empty() && stripVolume_ > 0.0, name + ": strip theory: no immersed section");
   stripBuoyancyZ_ = volumeZ / stripVolume_;
+  CloseFitOptions lid;
+  lid.irregularFrequencyLid = options_.irregularFrequencyLid;
+  rankine_.reserve(sections_.size());
+  for (const auto& c : sections_) rankine_.push_back(closeFitRankineSystem(c, lid));
 
   const Eigen::Vector3d& G = mass.centreOfGravity;
   mass_ = rigidBodyMassMatrix(mass.mass, G, inertiaAboutOrigin(mass.mass, G, mass.inertia));
@@ -130,7 +134,8 @@ std::vector<SectionRadiation> StripTheory::solveSections(double omegaE) const {
   co.irregularFrequencyLid = options_.irregularFrequencyLid;
   std::vector<SectionRadiation> out;
   out.reserve(sections_.size());
-  for (const auto& s : sections_) out.push_back(solveCloseFitSection(s, omegaE, co));
+  for (std::size_t i = 0; i < sections_.size(); ++i)
+    out.push_back(solveCloseFitSection(sections_[i], rankine_[i], omegaE, co));
   return out;
 }
 

@@ -119,6 +119,7 @@ private:
   StripTheoryOptions options_;
   Pose equilibrium_;
   std::vector<SectionContour> sections_;
+  std::vector<CloseFitRankineSystem> rankine_; ///< per section, frequency independent
   Matrix6 mass_ = Matrix6::Zero();
   Matrix6 restoring_ = Matrix6::Zero();
   double waterlineLength_ = 0.0, waterlineBreadth_ = 0.0;
