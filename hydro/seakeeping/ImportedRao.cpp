@@ -11,7 +11,7 @@ WamitWaveTable solveImportedRaos(const WamitRadiation& radiation, const WamitWav
   motions.headings = excitation.headings;
   motions.values.reserve(excitation.values.size());
   for (std::size_t p = 0; p < excitation.periods.size(); ++p) {
-    const RadiationCoefficients& rc = radiation.atPeriod(excitation.periods[p]);
+    const RadiationAtPeriod& rc = radiation.atPeriod(excitation.periods[p]);
     const MotionCoefficients c{massMatrix, rc.addedMass, rc.damping + externalDamping, restoring};
     for (std::size_t h = 0; h < excitation.headings.size(); ++h)
       motions.values.push_back(solveMotionAmplitudes(rc.omega, c, excitation.at(p, h)));

@@ -20,7 +20,7 @@ Eigen::Matrix3d inertiaAboutOrigin(double mass, const Eigen::Vector3d& r, const 
   return inertiaG + mass * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
 }
 
-Matrix6 rigidBodyMassMatrix(double mass, const Eigen::Vector3d& r, const Eigen::Matrix3d& inertiaO) {
+Matrix6 rigidBodyMassMatrixAboutOrigin(double mass, const Eigen::Vector3d& r, const Eigen::Matrix3d& inertiaO) {
   require(std::isfinite(mass) && mass > 0,
           "rigid-body mass matrix: mass " + std::to_string(mass) + " kg must be > 0");
   require(r.allFinite() && inertiaO.allFinite(),

@@ -16,8 +16,8 @@ namespace hullwave {
 
 /// The rigid-body mass matrix about the origin from the mass, centre of gravity and the inertia
 /// tensor about the origin (kg m^2). Throws Error for mass <= 0 or a non-finite input.
-Matrix6 rigidBodyMassMatrix(double mass, const Eigen::Vector3d& centreOfGravity,
-                            const Eigen::Matrix3d& inertiaAboutOrigin);
+Matrix6 rigidBodyMassMatrixAboutOrigin(double mass, const Eigen::Vector3d& centreOfGravity,
+                                       const Eigen::Matrix3d& inertiaAboutOrigin);
 
 /// Inertia about the origin from the inertia about the centre of gravity (parallel axis theorem:
 /// I_O = I_G + m (|r|^2 I3 - r r^T)).

@@ -182,7 +182,7 @@ WamitRadiation readNemohRadiation(const std::filesystem::path& file) {
       const std::size_t p = indexOf(omegas, omega);
       if (p == result.periods.size())
         result.periods.push_back({2.0 * kPi / omega, omega, Matrix6::Zero(), Matrix6::Zero()});
-      RadiationCoefficients& c = result.periods[p];
+      RadiationAtPeriod& c = result.periods[p];
       for (std::size_t n = 0; n < tec.dofs.size(); ++n) {
         c.addedMass(tec.dofs[n], j) = numbers[1 + 2 * n];
         c.damping(tec.dofs[n], j) = numbers[2 + 2 * n];

@@ -114,7 +114,7 @@ int wamitRadiationLengthExponent(int i, int j) {
   return 3 + rotations;
 }
 
-const RadiationCoefficients& WamitRadiation::atPeriod(double period) const {
+const RadiationAtPeriod& WamitRadiation::atPeriod(double period) const {
   for (const auto& c : periods)
     if (samePeriod(c.period, period)) return c;
   throw Error("WAMIT radiation data: no coefficients at period " + std::to_string(period) + " s");
@@ -158,7 +158,7 @@ WamitRadiation readWamitRadiation(const std::filesystem::path& file, const Wamit
       (*m)(i, j) = scale * line.numbers[3];
       continue;
     }
-    RadiationCoefficients* c = nullptr;
+    RadiationAtPeriod* c = nullptr;
     for (auto& existing : result.periods)
       if (samePeriod(existing.period, period)) c = &existing;
     if (!c) {

@@ -38,7 +38,7 @@ struct WamitScaling {
 };
 
 /// Added mass (kg, kg m, kg m^2) and damping (kg/s, ...) at one wave period.
-struct RadiationCoefficients {
+struct RadiationAtPeriod {
   double period = 0; ///< s
   double omega = 0;  ///< 2 pi / period, rad/s
   Matrix6 addedMass = Matrix6::Zero();
@@ -49,10 +49,10 @@ struct RadiationCoefficients {
 struct WamitRadiation {
   std::optional<Matrix6> addedMassZeroFrequency;     ///< PER = -1
   std::optional<Matrix6> addedMassInfiniteFrequency; ///< PER = 0
-  std::vector<RadiationCoefficients> periods;
+  std::vector<RadiationAtPeriod> periods;
 
   /// The coefficients at `period` (matched to 1e-6 relative); throws Error when absent.
-  const RadiationCoefficients& atPeriod(double period) const;
+  const RadiationAtPeriod& atPeriod(double period) const;
 };
 
 /// A table of complex amplitudes per period and heading (.3 excitation or .4 motions).

@@ -93,7 +93,7 @@ StripTheory::StripTheory(const TriangleMesh& hull, const MassProperties& mass, c
   for (const auto& c : sections_) rankine_.push_back(closeFitRankineSystem(c, lid));
 
   const Eigen::Vector3d& G = mass.centreOfGravity;
-  mass_ = rigidBodyMassMatrix(mass.mass, G, inertiaAboutOrigin(mass.mass, G, mass.inertia));
+  mass_ = rigidBodyMassMatrixAboutOrigin(mass.mass, G, inertiaAboutOrigin(mass.mass, G, mass.inertia));
   const double rg = options_.density * options_.gravity, mg = mass.mass * options_.gravity;
   restoring_(2, 2) = rg * waterplane;
   restoring_(2, 4) = restoring_(4, 2) = -rg * waterplaneX;

@@ -73,7 +73,7 @@ TEST(Cummins, ForcedHarmonicMotionGivesTheWamitCoefficientsBack) {
     double bMax = 0;
     for (const auto& c : r.periods) bMax = std::max(bMax, c.damping(dof, dof));
     for (double period : {7.86, 10.44, 13.91, 18.6}) {
-      const RadiationCoefficients& c = r.atPeriod(period);
+      const RadiationAtPeriod& c = r.atPeriod(period);
       const double a = 0.5;
       const Measured mc = forcedMotion(convolution, aInf, dof, c.omega, 0.05, 100.0);
       const Measured ms = forcedMotion(stateSpace, aInf, dof, c.omega, 0.05, 100.0);
@@ -112,7 +112,7 @@ TEST(Cummins, TimeDomainResponseEqualsTheFrequencyDomainRao) {
   const double mass = 1025.0 * 97960.9;
   const Eigen::Vector3d cog(0, 0, -1);
   const Eigen::Matrix3d ig = (mass * Eigen::Vector3d(16.28 * 16.28, 54.0 * 54.0, 54.0 * 54.0)).asDiagonal();
-  const Matrix6 m = rigidBodyMassMatrix(mass, cog, inertiaAboutOrigin(mass, cog, ig));
+  const Matrix6 m = rigidBodyMassMatrixAboutOrigin(mass, cog, inertiaAboutOrigin(mass, cog, ig));
   RetardationSettings rs;
   rs.duration = 100.0;
   const auto k = std::make_shared<RetardationFunction>(RetardationFunction::fromRadiation(r, rs));
@@ -122,7 +122,7 @@ TEST(Cummins, TimeDomainResponseEqualsTheFrequencyDomainRao) {
   for (double period : {10.44, 13.91}) {
     std::size_t p = 0;
     while (std::abs(x.periods[p] - period) > 1e-6) ++p;
-    const RadiationCoefficients& rc = r.atPeriod(period);
+    const RadiationAtPeriod& rc = r.atPeriod(period);
     const ComplexVector6 xi = solveMotionAmplitudes(rc.omega, {m, rc.addedMass, rc.damping, c}, x.at(p, head));
     memory.reset();
     const double h = 0.05, w = rc.omega;

@@ -14,7 +14,7 @@ TEST(MotionRao, MassMatrixAboutTheOriginHasTheCouplingTermsOfWamit) {
   const double m = 2.0;
   const Eigen::Vector3d g(0.5, -0.25, -1.0);
   const Eigen::Matrix3d inertiaG = Eigen::Vector3d(3, 4, 5).asDiagonal();
-  const Matrix6 M = rigidBodyMassMatrix(m, g, inertiaAboutOrigin(m, g, inertiaG));
+  const Matrix6 M = rigidBodyMassMatrixAboutOrigin(m, g, inertiaAboutOrigin(m, g, inertiaG));
   EXPECT_DOUBLE_EQ(M(0, 4), m * g.z());
   EXPECT_DOUBLE_EQ(M(4, 0), m * g.z());
   EXPECT_DOUBLE_EQ(M(1, 3), -m * g.z());
@@ -27,7 +27,7 @@ TEST(MotionRao, MassMatrixAboutTheOriginHasTheCouplingTermsOfWamit) {
   EXPECT_DOUBLE_EQ(M(3, 3), 3.0 + m * (0.0625 + 1.0));
   EXPECT_DOUBLE_EQ(M(3, 4), -m * 0.5 * -0.25);
   EXPECT_TRUE((M - M.transpose()).isZero(0.0));
-  EXPECT_THROW(rigidBodyMassMatrix(0.0, g, inertiaG), Error);
+  EXPECT_THROW(rigidBodyMassMatrixAboutOrigin(0.0, g, inertiaG), Error);
 }
 
 TEST(MotionRao, UncoupledHeaveIsTheDampedOscillator) {

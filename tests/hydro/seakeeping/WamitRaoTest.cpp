@@ -33,7 +33,7 @@ Matrix6 fpsoMassMatrix(bool radiiAboutOrigin) {
   const Eigen::Vector3d radii(0.37 * 44.0, 0.27 * 200.0, 0.27 * 200.0);
   const Eigen::Matrix3d diag = (mass * radii.array().square()).matrix().asDiagonal();
   const Eigen::Matrix3d inertiaO = radiiAboutOrigin ? diag : inertiaAboutOrigin(mass, cog, diag);
-  return rigidBodyMassMatrix(mass, cog, inertiaO);
+  return rigidBodyMassMatrixAboutOrigin(mass, cog, inertiaO);
 }
 
 bool loadFpso(Fpso& f) {
