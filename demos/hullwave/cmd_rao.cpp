@@ -4,14 +4,19 @@
 // 5.1). CSV omega_rad_s,heading_deg,speed_m_s,dof,amplitude,phase_deg to stdout (or --out): dof
 // 1..6 surge, sway, heave, roll, pitch, yaw about the origin of the mesh's axes; translations in m
 // and rotations in rad per metre of wave amplitude; phase (deg) a lead over the wave crest at that
-// origin. Headings in degrees, 180 = head seas, 90 = beam seas from starboard.
+// origin. Headings in degrees, 180 = head seas, 90 = beam seas from starboard. --plot FILE also
+// draws the heave, roll and pitch amplitudes against frequency (PNG or SVG), a line per heading and
+// speed.
 #include "demos/hullwave/Command.h"
 #include "demos/hullwave/HydrostaticsJson.h"
 #include "demos/hullwave/MeshOptions.h"
+#include "demos/plots/LinePlot.h"
 #include "hydro/core/Constants.h"
 #include "hydro/hull/MassProperties.h"
 #include "hydro/seakeeping/strip/StripRaoTable.h"
 
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -21,7 +26,7 @@ namespace hullwave::cli {
 namespace {
 
 struct Options {
-  std::string mesh, cog, gyradii, headings = "180", omega = "0.2:2:0.1", out, speeds = "0";
+  std::string mesh, cog, gyradii, headings = "180", omega = "0.2:2:0.1", out, speeds = "0", plot;
   MeshOptions meshOptions;
   std::optional<double> mass;
   int stations = 30;
@@ -36,7 +41,39 @@ std::vector<double> parseList(const std::string& text, const std::string& option
   return v;
 }
 
+/// Heave (m/m), roll and pitch (deg/m) amplitudes against frequency, one line per heading and speed.
+void plotRaos(const seakeeping::StripRaoTable& table, const std::vector<double>& omegas,
+              const std::vector<double>& headings, const std::vector<double>& speeds, const Options& o) {
+  const std::string hull = std::filesystem::path(o.mesh).filename().string();
+  struct Panel {
+    int dof;
+    const char* what;
+    const char* unit;
+    double scale;
+  };
+  const Panel panels[] = {{2, "heave", "heave RAO (m/m)", 1.0},
+                          {3, "roll", "roll RAO (deg/m)", radToDeg(1.0)},
+                          {4, "pitch", "pitch RAO (deg/m)", radToDeg(1.0)}};
+  plots::Figure figure;
+  for (const Panel& panel : panels) {
+    plots::LinePlot p(std::string(panel.what) + " of " + hull + " (strip theory)", "wave frequency #gw (rad/s)",
+                      panel.unit);
+    for (std::size_t s = 0; s < speeds.size(); ++s)
+      for (std::size_t h = 0; h < headings.size(); ++h) {
+        std::vector<double> amplitude;
+        for (std::size_t w = 0; w < omegas.size(); ++w)
+          amplitude.push_back(panel.scale * std::abs(table.at(w, h, s)(panel.dof)));
+        char label[64];
+        std::snprintf(label, sizeof label, "#gb %.0f#uo#d, U %.3g m/s", radToDeg(headings[h]), speeds[s]);
+        p.line(label, omegas, amplitude);
+      }
+    figure.panels.push_back(std::move(p));
+  }
+  plots::writeFigure(figure, o.plot, 900, 1100);
+}
+
 int run(const Options& o) {
+  if (!o.plot.empty()) plots::imageFormatOf(o.plot); // a bad extension fails before the work
   require(o.mass.has_value(), "--mass KG is required");
   require(!o.cog.empty(), "--cog X,Y,Z is required");
   require(!o.gyradii.empty(), "--gyradii RXX,RYY,RZZ is required");
@@ -84,6 +121,7 @@ int run(const Options& o) {
           out << omegas[w] << ',' << radToDeg(headings[h]) << ',' << speeds[s] << ',' << d + 1 << ','
               << std::abs(xi(d)) << ',' << radToDeg(std::arg(xi(d))) << '\n';
       }
+  if (!o.plot.empty()) plotRaos(table, omegas, headings, speeds, o);
   std::cerr << "RAOs of " << o.mesh << " by strip theory: " << theory.sections().size() << " sections, Lwl "
             << theory.waterlineLength() << " m, Bwl " << theory.waterlineBreadth() << " m, " << omegas.size()
             << " frequencies x " << headings.size() << " headings x " << speeds.size() << " speeds\n";
@@ -107,6 +145,7 @@ CommandRegistration registration{
            ->capture_default_str();
        sub.add_option("--rho", o->rho, "Water density, kg/m^3")->capture_default_str();
        sub.add_option("--out", o->out, "Write the CSV here instead of stdout");
+       sub.add_option("--plot", o->plot, "Also draw heave, roll and pitch RAOs to FILE (.png or .svg)");
        addMeshOptions(sub, o->meshOptions);
        return std::function<int()>([o] { return run(*o); });
      }}};

@@ -60,6 +60,22 @@ TEST(PlotCli, GzPlot) {
   expectPicture(dir / "gz.png", 900, 540);
 }
 
+TEST(PlotCli, RaoPlot) {
+  const auto dir = temporaryDirectory();
+  const auto r = runCli("rao " + kMeshes +
+                        "wigley_3_5k.stl --mass 79.8083 --cog 0,0,-0.05186008 "
+                        "--gyradii 0.105,0.75,0.75 --headings 180,150 --omega 2:8:1 --stations 20 --plot " +
+                        quoted(dir / "rao.png"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("omega_rad_s,heading_deg,speed_m_s,dof,amplitude,phase_deg\n", 0), 0u);
+  expectPicture(dir / "rao.png", 900, 1100);
+  const auto bad = runCli("rao " + kMeshes + "wigley_3_5k.stl --mass 79.8 --cog 0,0,0 --gyradii 1,1,1 --plot " +
+                          quoted(dir / "rao.bmp"));
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.err.find("unsupported extension '.bmp'"), std::string::npos) << bad.err;
+  EXPECT_TRUE(bad.out.empty()); // it fails before the strip-theory solve
+}
+
 TEST(PlotCli, BadExtensionIsAOneLineError) {
   const auto dir = temporaryDirectory();
   const auto s = runCli("spectrum pm --hs 2 --tp 8 --plot " + quoted(dir / "s.jpg"));
