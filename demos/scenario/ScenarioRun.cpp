@@ -1,17 +1,11 @@
 #include "demos/scenario/ScenarioRun.h"
 
 #include "demos/scenario/ScenarioLoads.h"
+#include "demos/scenario/ScenarioSimulation.h"
 #include "hydro/core/Diagnostics.h"
 #include "hydro/core/Error.h"
-#include "hydro/forces/CalmWaterResistance.h"
-#include "hydro/forces/HeadTransverseDecomposition.h"
-#include "hydro/forces/RadiationEstimate.h"
-#include "hydro/forces/SpeedController.h"
-#include "hydro/hull/HullImport.h"
 #include "hydro/hydrostatics/FloatingEquilibrium.h"
-#include "plugin/BulletConversions.h"
-#include "plugin/DynamicsWorld.h"
-#include "plugin/HullRigidBody.h"
+#include "plugin/HydroAction.h"
 
 #include <cmath>
 #include <fstream>
@@ -44,133 +38,18 @@ struct Accumulator {
   }
 };
 
-TriangleMesh loadHullMesh(const HullSpec& h) {
-  ImportOptions o;
-  o.scale = h.scale;
-  o.up = h.up == "y" ? UpAxis::Y : UpAxis::Z;
-  if (h.freeboard) o.freeboard = *h.freeboard;
-  return importHull(h.mesh, o);
-}
-
-/// Linear drag of the DOFs without restoring (surge, sway, yaw): B_ii += rate (M_ii + A_ii).
-void addHorizontalDecay(const RadiationSpec& spec, const Matrix6d& rigidMass, RadiationCoefficients& r) {
-  const int dofs[3] = {0, 1, 5};
-  for (int k = 0; k < 3; ++k) {
-    const int i = dofs[k];
-    r.damping(i, i) += spec.horizontalDecayRate[k] * (rigidMass(i, i) + r.addedMass(i, i));
-  }
-}
-
-/// Radiation coefficients from the scenario's fractions: A_ii = f_i M_ii, and B_ii the fraction
-/// of critical damping 2 zeta sqrt(C_ii (M_ii + A_ii)) with the hydrostatic restoring at rest.
-RadiationCoefficients radiationFromFractions(const RadiationSpec& spec, const MassProperties& mp,
-                                             const FloatingEquilibrium& eq, double rho, double g) {
-  Matrix6d M = Matrix6d::Zero();
-  M.topLeftCorner<3, 3>() = mp.mass * Eigen::Matrix3d::Identity();
-  M.bottomRightCorner<3, 3>() = mp.inertia;
-  RadiationCoefficients r;
-  for (int i = 0; i < 6; ++i) r.addedMass(i, i) = spec.addedMassFraction[i] * M(i, i);
-  Matrix6d C = Matrix6d::Zero();
-  const auto& p = eq.properties;
-  C(2, 2) = rho * g * p.waterplane.area;
-  C(3, 3) = std::max(0.0, rho * g * p.volume * eq.transverseMetacentricHeight);
-  C(4, 4) = std::max(0.0, rho * g * p.volume * eq.longitudinalMetacentricHeight);
-  Vector6d zeta;
-  for (int i = 0; i < 6; ++i) zeta(i) = spec.criticalDamping[i];
-  r.damping = dampingFromCriticalFractions(zeta, M, r.addedMass, C);
-  addHorizontalDecay(spec, M, r);
-  r.rollDampingQuadratic = spec.rollDampingQuadratic * (M(3, 3) + r.addedMass(3, 3));
-  return r;
-}
-
-/// The scenario's radiation: the strip-theory estimate from the hull (with the scenario's
-/// fractions of critical damping), or the plain fractions; plus the horizontal decay rates.
-RadiationCoefficients radiationFor(const Scenario& sc, const TriangleMesh& mesh, const MassProperties& mp,
-                                   const FloatingEquilibrium& eq, double rho, double g) {
-  if (sc.radiation.method == "fractions") return radiationFromFractions(sc.radiation, mp, eq, rho, g);
-  RadiationEstimateOptions o;
-  o.density = rho, o.gravity = g;
-  for (int i = 0; i < 6; ++i) o.criticalFractions(i) = sc.radiation.criticalDamping[i];
-  const RadiationEstimate e = estimateRadiation(mesh, mp, eq.pose, o);
-  RadiationCoefficients r = e.coefficients;
-  addHorizontalDecay(sc.radiation, e.rigidMass, r);
-  return r;
-}
-
 } // namespace
 
 RunResult runScenario(const Scenario& sc, const std::filesystem::path& out, const Progress& progress) {
-  const TriangleMesh mesh = loadHullMesh(sc.hull);
-  auto waves = std::make_shared<const WaveField>(makeWaveField(sc.sea, sc.duration));
-  const double rho = waves->settings().density, g = waves->settings().gravity;
-
-  HydrostaticSettings hs;
-  hs.density = rho, hs.gravity = g;
-  HullHydrostatics hydrostatics(mesh, hs);
-  const double mass =
-      sc.hull.mass ? *sc.hull.mass : rho * hydrostatics.evaluate(hydrostatics.poseAtDraft(*sc.hull.draft)).volume;
-  const auto mp = MassProperties::fromRadiiOfGyration(mass, *sc.hull.centreOfGravity, *sc.hull.radiiOfGyration);
-  const FloatingEquilibrium eq = solveFloatingEquilibrium(hydrostatics, {mass, mp.centreOfGravity});
-
-  // Turn the hull at rest to its heading about the vertical through the origin.
-  const Eigen::Quaterniond yaw(Eigen::AngleAxisd(sc.ship.heading, Eigen::Vector3d::UnitZ()));
-  Pose start;
-  start.rotation = yaw * eq.pose.rotation;
-  start.position = yaw * eq.pose.position;
-  // Then move it so that its centre of gravity starts above ship.position_m.
-  const Eigen::Vector3d G0start = start.toWorld(mp.centreOfGravity);
-  start.position += Eigen::Vector3d(sc.ship.position[0] - G0start.x(), sc.ship.position[1] - G0start.y(), 0.0);
-
-  auto body = bullet::createHullRigidBody(mesh, mp, start);
-  bullet::DynamicsWorld bulletWorld(waves); // declared after the body, so it is destroyed first
-  btDiscreteDynamicsWorld& world = bulletWorld.world;
-  bullet::HydroAction& water = bulletWorld.water;
-  world.addRigidBody(body.body.get());
-  CapsizeSettings capsize;
-  capsize.rollThreshold = sc.rollThreshold;
-  capsize.heelingAngle = std::min(capsize.heelingAngle, 0.5 * sc.rollThreshold);
-  capsize.hysteresis = std::min(capsize.hysteresis, 0.5 * capsize.heelingAngle);
-  auto& hull = water.addHull(body.body.get(), mesh, mp, radiationFor(sc, mesh, mp, eq, rho, g), capsize);
-  auto& hydro = hull.hydrodynamics();
-  if (sc.forceModel != "pressure") {
-    // Seed 001's model replaces the pressure integration, with its own radiation at the peak
-    // frequency of the sea (or the regular wave's).
-    DecompositionSettings ds;
-    ds.variant = sc.forceModel == "seed001-literal" ? DecompositionVariant::Seed : DecompositionVariant::Physical;
-    ds.density = rho, ds.gravity = g;
-    auto model =
-        std::make_shared<const HeadTransverseDecomposition>(decompositionHull(mesh, mp, eq.pose, 40, rho, g), ds);
-    const double omegaRef = sc.sea.tp > 0 ? 2 * kPi / sc.sea.tp : 0.5;
-    hydro.setPressureIntegration(false);
-    // Its radiation is at the peak frequency; the scenario's horizontal decay (the low-frequency
-    // viscous drag of surge, sway and yaw) is added as for the other models, except in surge under
-    // way, where the calm-water resistance below is the surge drag.
-    RadiationCoefficients r = model->radiationCoefficients(omegaRef);
-    Matrix6d M = Matrix6d::Zero();
-    M.topLeftCorner<3, 3>() = mp.mass * Eigen::Matrix3d::Identity();
-    M.bottomRightCorner<3, 3>() = mp.inertia;
-    RadiationSpec decay = sc.radiation;
-    if (sc.ship.speed > 0) decay.horizontalDecayRate[0] = 0.0;
-    addHorizontalDecay(decay, M, r);
-    hydro.setRadiation(r);
-    hydro.addLoad(std::make_shared<HeadTransverseDecompositionLoad>(model, waves));
-  }
-  if (sc.ship.speed > 0) {
-    // Calm-water resistance (ITTC 1957 with a form factor) and a thrust controller holding the speed.
-    const auto& p = eq.properties;
-    CalmWaterResistanceSettings rs;
-    rs.wettedSurface = p.wettedSurface, rs.waterlineLength = p.waterlineLength, rs.density = rho;
-    auto resistance = std::make_shared<CalmWaterResistance>(rs);
-    auto gains = speedControllerGains(mp.mass + hydro.radiation().addedMass(0, 0), 0.2);
-    gains.targetSpeed = sc.ship.speed;
-    gains.maximumThrust = 3.0 * resistance->resistance(sc.ship.speed) + 1.0;
-    gains.minimumThrust = -gains.maximumThrust;
-    hydro.addLoad(resistance);
-    hydro.addLoad(std::make_shared<SpeedController>(gains, resistance));
-  }
-  ScenarioLoads environment(sc, hydro, mesh, eq.pose, start, waves);
-  water.setWaveRamp(sc.waveRamp);
-  body.body->setLinearVelocity(bullet::toBullet(yaw * Eigen::Vector3d(sc.ship.speed, 0, 0)));
+  ScenarioSimulation sim(sc, sc.duration);
+  const MassProperties& mp = sim.massProperties();
+  const FloatingEquilibrium& eq = sim.equilibrium();
+  const Pose& start = sim.start();
+  const Eigen::Quaterniond& yaw = sim.heading();
+  bullet::HydroAction& water = sim.water();
+  bullet::FloatingHull& hull = sim.hull();
+  const HullHydrodynamics& hydro = hull.hydrodynamics();
+  const ScenarioLoads& environment = sim.environment();
 
   std::filesystem::create_directories(out);
   std::ofstream csv(out / "timeseries.csv");
@@ -227,8 +106,7 @@ RunResult runScenario(const Scenario& sc, const std::filesystem::path& out, cons
   record();
   nextRow = sc.outputInterval;
   while (water.time() < sc.duration - 1e-9) {
-    environment.update(water.time());
-    water.stepWorld(world, std::min(sc.timeStep, sc.duration - water.time()), sc.timeStep);
+    sim.advance(std::min(sc.timeStep, sc.duration - water.time()));
     if (water.time() >= nextRow - 1e-9) {
       record();
       nextRow += sc.outputInterval;

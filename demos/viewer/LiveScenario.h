@@ -1,23 +1,16 @@
 #pragma once
-// A scenario stepped frame by frame for the viewer: the same set-up as `hullwave run`
-// (demos/scenario/ScenarioRun.cpp: hull at its calm-water equilibrium turned to its heading, the
-// scenario's sea, radiation, force model and speed controller inside a Bullet world with the
-// HydroAction), but advanced on demand instead of to the end in one call.
-//
-// The set-up mirrors runScenario() step for step through the public headers, because
-// ScenarioRun.h exposes only the whole run; when the scenario library gains a steppable run, this
-// class should become a thin wrapper around it.
+// A scenario stepped frame by frame for the viewer: the very set-up `hullwave run` uses
+// (demos/scenario/ScenarioSimulation.h: hull, sea, radiation, force model, speed controller,
+// environment and DP loads in a Bullet world), advanced on demand, with what the viewer draws.
 #include "demos/scenario/Scenario.h"
 #include "hydro/forces/HullHydrodynamics.h"
 #include "hydro/stability/CapsizeDetector.h"
 
 #include <memory>
 
-namespace hullwave::bullet {
-struct DynamicsWorld;
-struct HullRigidBody;
-class FloatingHull;
-} // namespace hullwave::bullet
+namespace hullwave::scenario {
+class ScenarioSimulation;
+} // namespace hullwave::scenario
 
 namespace hullwave::viewer {
 
@@ -39,10 +32,10 @@ public:
   void advance(double dt);
 
   double time() const;
-  const scenario::Scenario& scenario() const { return scenario_; }
-  const TriangleMesh& hullMesh() const { return mesh_; }
+  const scenario::Scenario& scenario() const;
+  const TriangleMesh& hullMesh() const;
   /// The wave field the physics uses, and the start-up ramp factor it applies at time().
-  const WaveField& waves() const { return *waves_; }
+  const WaveField& waves() const;
   double waveRampFactor() const;
   /// The hull's state in the hydro frame, its loads of the last sub-step and its capsize detector.
   RigidBodyState hullState() const;
@@ -52,12 +45,7 @@ public:
   Motion motion() const;
 
 private:
-  scenario::Scenario scenario_;
-  TriangleMesh mesh_;
-  std::shared_ptr<const WaveField> waves_;
-  std::unique_ptr<bullet::HullRigidBody> body_;
-  std::unique_ptr<bullet::DynamicsWorld> world_; // after the body: destroyed first
-  bullet::FloatingHull* hull_ = nullptr;
+  std::unique_ptr<scenario::ScenarioSimulation> simulation_;
   double restHeight_ = 0.0;
 };
 

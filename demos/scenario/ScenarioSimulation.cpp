@@ -1,0 +1,167 @@
+#include "demos/scenario/ScenarioSimulation.h"
+
+#include "demos/scenario/ScenarioLoads.h"
+#include "hydro/core/Error.h"
+#include "hydro/forces/CalmWaterResistance.h"
+#include "hydro/forces/HeadTransverseDecomposition.h"
+#include "hydro/forces/RadiationEstimate.h"
+#include "hydro/forces/SpeedController.h"
+#include "hydro/hull/HullImport.h"
+#include "plugin/BulletConversions.h"
+#include "plugin/DynamicsWorld.h"
+#include "plugin/HullRigidBody.h"
+
+#include <algorithm>
+
+namespace hullwave::scenario {
+namespace {
+
+TriangleMesh loadHullMesh(const HullSpec& h) {
+  ImportOptions o;
+  o.scale = h.scale;
+  o.up = h.up == "y" ? UpAxis::Y : UpAxis::Z;
+  if (h.freeboard) o.freeboard = *h.freeboard;
+  return importHull(h.mesh, o);
+}
+
+/// Linear drag of the DOFs without restoring (surge, sway, yaw): B_ii += rate (M_ii + A_ii).
+void addHorizontalDecay(const RadiationSpec& spec, const Matrix6d& rigidMass, RadiationCoefficients& r) {
+  const int dofs[3] = {0, 1, 5};
+  for (int k = 0; k < 3; ++k) {
+    const int i = dofs[k];
+    r.damping(i, i) += spec.horizontalDecayRate[k] * (rigidMass(i, i) + r.addedMass(i, i));
+  }
+}
+
+/// Radiation coefficients from the scenario's fractions: A_ii = f_i M_ii, and B_ii the fraction
+/// of critical damping 2 zeta sqrt(C_ii (M_ii + A_ii)) with the hydrostatic restoring at rest.
+RadiationCoefficients radiationFromFractions(const RadiationSpec& spec, const MassProperties& mp,
+                                             const FloatingEquilibrium& eq, double rho, double g) {
+  Matrix6d M = Matrix6d::Zero();
+  M.topLeftCorner<3, 3>() = mp.mass * Eigen::Matrix3d::Identity();
+  M.bottomRightCorner<3, 3>() = mp.inertia;
+  RadiationCoefficients r;
+  for (int i = 0; i < 6; ++i) r.addedMass(i, i) = spec.addedMassFraction[i] * M(i, i);
+  Matrix6d C = Matrix6d::Zero();
+  const auto& p = eq.properties;
+  C(2, 2) = rho * g * p.waterplane.area;
+  C(3, 3) = std::max(0.0, rho * g * p.volume * eq.transverseMetacentricHeight);
+  C(4, 4) = std::max(0.0, rho * g * p.volume * eq.longitudinalMetacentricHeight);
+  Vector6d zeta;
+  for (int i = 0; i < 6; ++i) zeta(i) = spec.criticalDamping[i];
+  r.damping = dampingFromCriticalFractions(zeta, M, r.addedMass, C);
+  addHorizontalDecay(spec, M, r);
+  r.rollDampingQuadratic = spec.rollDampingQuadratic * (M(3, 3) + r.addedMass(3, 3));
+  return r;
+}
+
+/// The scenario's radiation: the strip-theory estimate from the hull (with the scenario's
+/// fractions of critical damping), or the plain fractions; plus the horizontal decay rates.
+RadiationCoefficients radiationFor(const Scenario& sc, const TriangleMesh& mesh, const MassProperties& mp,
+                                   const FloatingEquilibrium& eq, double rho, double g) {
+  if (sc.radiation.method == "fractions") return radiationFromFractions(sc.radiation, mp, eq, rho, g);
+  RadiationEstimateOptions o;
+  o.density = rho, o.gravity = g;
+  for (int i = 0; i < 6; ++i) o.criticalFractions(i) = sc.radiation.criticalDamping[i];
+  const RadiationEstimate e = estimateRadiation(mesh, mp, eq.pose, o);
+  RadiationCoefficients r = e.coefficients;
+  addHorizontalDecay(sc.radiation, e.rigidMass, r);
+  return r;
+}
+
+} // namespace
+
+ScenarioSimulation::ScenarioSimulation(const Scenario& sc, double seaRecordLength)
+    : scenario_(sc), mesh_(loadHullMesh(sc.hull)) {
+  waves_ = std::make_shared<const WaveField>(makeWaveField(sc.sea, seaRecordLength));
+  const double rho = waves_->settings().density, g = waves_->settings().gravity;
+
+  HydrostaticSettings hs;
+  hs.density = rho, hs.gravity = g;
+  HullHydrostatics hydrostatics(mesh_, hs);
+  const double mass =
+      sc.hull.mass ? *sc.hull.mass : rho * hydrostatics.evaluate(hydrostatics.poseAtDraft(*sc.hull.draft)).volume;
+  mass_ = MassProperties::fromRadiiOfGyration(mass, *sc.hull.centreOfGravity, *sc.hull.radiiOfGyration);
+  equilibrium_ = solveFloatingEquilibrium(hydrostatics, {mass, mass_.centreOfGravity});
+  const MassProperties& mp = mass_;
+  const FloatingEquilibrium& eq = equilibrium_;
+
+  // Turn the hull at rest to its heading about the vertical through the origin.
+  heading_ = Eigen::Quaterniond(Eigen::AngleAxisd(sc.ship.heading, Eigen::Vector3d::UnitZ()));
+  start_.rotation = heading_ * eq.pose.rotation;
+  start_.position = heading_ * eq.pose.position;
+  // Then move it so that its centre of gravity starts above ship.position_m.
+  const Eigen::Vector3d G0start = start_.toWorld(mp.centreOfGravity);
+  start_.position += Eigen::Vector3d(sc.ship.position[0] - G0start.x(), sc.ship.position[1] - G0start.y(), 0.0);
+
+  body_ = std::make_unique<bullet::HullRigidBody>(bullet::createHullRigidBody(mesh_, mp, start_));
+  world_ = std::make_unique<bullet::DynamicsWorld>(waves_);
+  world_->world.addRigidBody(body_->body.get());
+  bullet::HydroAction& water = world_->water;
+  CapsizeSettings capsize;
+  capsize.rollThreshold = sc.rollThreshold;
+  capsize.heelingAngle = std::min(capsize.heelingAngle, 0.5 * sc.rollThreshold);
+  capsize.hysteresis = std::min(capsize.hysteresis, 0.5 * capsize.heelingAngle);
+  hull_ = &water.addHull(body_->body.get(), mesh_, mp, radiationFor(sc, mesh_, mp, eq, rho, g), capsize);
+  auto& hydro = hull_->hydrodynamics();
+  if (sc.forceModel != "pressure") {
+    // Seed 001's model replaces the pressure integration, with its own radiation at the peak
+    // frequency of the sea (or the regular wave's).
+    DecompositionSettings ds;
+    ds.variant = sc.forceModel == "seed001-literal" ? DecompositionVariant::Seed : DecompositionVariant::Physical;
+    ds.density = rho, ds.gravity = g;
+    auto model =
+        std::make_shared<const HeadTransverseDecomposition>(decompositionHull(mesh_, mp, eq.pose, 40, rho, g), ds);
+    const double omegaRef = sc.sea.tp > 0 ? 2 * kPi / sc.sea.tp : 0.5;
+    hydro.setPressureIntegration(false);
+    // Its radiation is at the peak frequency; the scenario's horizontal decay (the low-frequency
+    // viscous drag of surge, sway and yaw) is added as for the other models, except in surge under
+    // way, where the calm-water resistance below is the surge drag.
+    RadiationCoefficients r = model->radiationCoefficients(omegaRef);
+    Matrix6d M = Matrix6d::Zero();
+    M.topLeftCorner<3, 3>() = mp.mass * Eigen::Matrix3d::Identity();
+    M.bottomRightCorner<3, 3>() = mp.inertia;
+    RadiationSpec decay = sc.radiation;
+    if (sc.ship.speed > 0) decay.horizontalDecayRate[0] = 0.0;
+    addHorizontalDecay(decay, M, r);
+    hydro.setRadiation(r);
+    hydro.addLoad(std::make_shared<HeadTransverseDecompositionLoad>(model, waves_));
+  }
+  if (sc.ship.speed > 0) {
+    // Calm-water resistance (ITTC 1957 with a form factor) and a thrust controller holding the speed.
+    const auto& p = eq.properties;
+    CalmWaterResistanceSettings rs;
+    rs.wettedSurface = p.wettedSurface, rs.waterlineLength = p.waterlineLength, rs.density = rho;
+    auto resistance = std::make_shared<CalmWaterResistance>(rs);
+    auto gains = speedControllerGains(mp.mass + hydro.radiation().addedMass(0, 0), 0.2);
+    gains.targetSpeed = sc.ship.speed;
+    gains.maximumThrust = 3.0 * resistance->resistance(sc.ship.speed) + 1.0;
+    gains.minimumThrust = -gains.maximumThrust;
+    hydro.addLoad(resistance);
+    hydro.addLoad(std::make_shared<SpeedController>(gains, resistance));
+  }
+  environment_ = std::make_unique<ScenarioLoads>(sc, hydro, mesh_, eq.pose, start_, waves_);
+  water.setWaveRamp(sc.waveRamp);
+  body_->body->setLinearVelocity(bullet::toBullet(heading_ * Eigen::Vector3d(sc.ship.speed, 0, 0)));
+}
+
+ScenarioSimulation::~ScenarioSimulation() = default;
+
+void ScenarioSimulation::advance(double dt) {
+  environment_->update(time());
+  world_->water.stepWorld(world_->world, dt, scenario_.timeStep);
+}
+
+double ScenarioSimulation::time() const {
+  return world_->water.time();
+}
+
+bullet::HydroAction& ScenarioSimulation::water() {
+  return world_->water;
+}
+
+const bullet::HydroAction& ScenarioSimulation::water() const {
+  return world_->water;
+}
+
+} // namespace hullwave::scenario
