@@ -164,8 +164,11 @@ std::vector<ShippedMesh> makeCatalogue() {
     m.description = "Seed 002 DP ship: L 207.21 m, B 36.03 m, T 10 m, D 16.16 m, displacement 57816 t, waterplane "
                     "6203.14 m^2; parametric lines (ShipLines.h)";
     m.generatorCall = "ship207m(" + std::to_string(r.nx) + ", " + std::to_string(r.nz) + ")";
-    m.radiiOfGyration = {13.332, 50.845, 52.879};
-    m.radiiReason = "seed 002 (the paper's radii of gyration)";
+    // Seed 002's 13.332 / 50.845 / 52.879 m break I_xx + I_yy >= I_zz (no real body has them, and
+    // MassProperties refuses them): k_zz is lowered 0.6 % to the largest allowed, sqrt(k_xx^2 + k_yy^2).
+    m.radiiOfGyration = {13.332, 50.845, 52.563};
+    m.radiiReason =
+        "seed 002's, with k_zz lowered from 52.879 m to sqrt(k_xx^2 + k_yy^2) = 52.563 m (I_xx + I_yy >= I_zz)";
     c.push_back(m);
   }
   return c;

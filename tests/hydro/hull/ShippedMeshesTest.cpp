@@ -6,6 +6,8 @@
 
 #include "hydro/core/Constants.h"
 #include "hydro/core/Error.h"
+#include "hydro/hull/HullSidecar.h"
+#include "hydro/hull/MassProperties.h"
 #include "meshes/generators/MeshWriter.h"
 #include "meshes/generators/ShipHulls.h"
 #include "support/TestHelpers.h"
@@ -58,6 +60,17 @@ TEST(ShippedMeshes, FilesAreWhatTheGeneratorWrites) {
     EXPECT_EQ(mismatches, 0u);
     const std::string yaml = readAll(kMeshDir / (entry.name + ".yaml"));
     EXPECT_EQ(yaml, sidecarYaml(entry, mesh, sidecarFor(entry, mesh)));
+  }
+}
+
+TEST(ShippedMeshes, EverySidecarGivesMassPropertiesOfARealBody) {
+  // The sidecars' mass properties pass MassProperties' checks (positive definite inertia with
+  // I1 + I2 >= I3), so each shipped hull can be used as it is; the radii give the inertia about G.
+  for (const auto& entry : shippedMeshes()) {
+    SCOPED_TRACE(entry.name);
+    const HullSidecar s = loadSidecar(kMeshDir / (entry.name + ".yaml"));
+    ASSERT_TRUE(s.mass && s.centreOfGravity && s.radiiOfGyration);
+    EXPECT_NO_THROW(MassProperties::fromRadiiOfGyration(*s.mass, *s.centreOfGravity, *s.radiiOfGyration));
   }
 }
 

@@ -4,15 +4,13 @@
 
 #include "hydro/core/Constants.h"
 #include "hydro/hull/HullImport.h"
+#include "hydro/hull/HullSidecar.h"
 #include "hydro/seakeeping/strip/StripRaoTable.h"
 #include "meshes/generators/HullGenerators.h"
 #include "tests/support/TestHelpers.h"
 
 #include <cmath>
-#include <fstream>
 #include <gtest/gtest.h>
-#include <regex>
-#include <sstream>
 
 namespace hullwave::seakeeping {
 namespace {
@@ -69,27 +67,8 @@ TEST(StripTheory, ConvergedInTheNumberOfSections) {
 
 // The sidecar's mass properties (meshes/<name>.yaml: mass_kg, centre_of_gravity_m, radii_of_gyration_m).
 MassProperties sidecarMass(const std::string& yaml) {
-  std::ifstream in(yaml);
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string s = text.str();
-  auto number = [&](const std::string& key) {
-    std::smatch m;
-    EXPECT_TRUE(std::regex_search(s, m, std::regex(key + ":\\s*([-0-9.eE+]+)"))) << key;
-    return std::stod(m[1]);
-  };
-  auto vector = [&](const std::string& key) {
-    std::smatch m;
-    EXPECT_TRUE(std::regex_search(s, m, std::regex(key + ":\\s*\\[([^\\]]*)\\]"))) << key;
-    std::stringstream v(m[1].str());
-    Eigen::Vector3d r;
-    char comma;
-    v >> r.x() >> comma >> r.y() >> comma >> r.z();
-    return r;
-  };
-  Eigen::Vector3d radii = vector("radii_of_gyration_m");
-  radii.z() = std::min(radii.z(), std::hypot(radii.x(), radii.y()));
-  return MassProperties::fromRadiiOfGyration(number("mass_kg"), vector("centre_of_gravity_m"), radii);
+  const HullSidecar s = loadSidecar(yaml);
+  return MassProperties::fromRadiiOfGyration(s.mass.value(), s.centreOfGravity.value(), s.radiiOfGyration.value());
 }
 
 TEST(StripTheory, LongWaveLimitsOnEveryShippedHull) {
@@ -103,9 +82,6 @@ TEST(StripTheory, LongWaveLimitsOnEveryShippedHull) {
   // enters multiplied by z_G / GM_L (about 4 for the vertical cylinder). Tolerance 1 %, and 2 % for
   // the hulls with L/B < 3 (they warn: outside strip theory's range; measured worst 1.3 %, the
   // vertical cylinder's pitch).
-  // The sidecars' radii of gyration of ship_207m (seed 002's 13.332, 50.845, 52.879 m) violate
-  // I_xx + I_yy >= I_zz, which MassProperties refuses: there r_zz is lowered to sqrt(r_xx^2 + r_yy^2)
-  // (yaw plays no part in head-sea heave and pitch).
   const char* names[] = {"box_barge",           "vertical_cylinder", "horizontal_cylinder", "sphere",
                          "wigley_parabolic_5k", "wigley_1_5k",       "wigley_2_5k",         "wigley_3_5k",
                          "wigley_4_5k",         "lng_carrier_10k",   "vessel_70m_5k",       "ship_207m_5k"};
