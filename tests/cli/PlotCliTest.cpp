@@ -16,12 +16,6 @@ using hullwave::test::writeFile;
 using namespace hullwave::plots;
 
 namespace {
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 std::string quoted(const std::filesystem::path& p) {
   std::string s = "'"; // appended piece by piece: GCC 12's -Wrestrict misfires on "'" + s + "'"
   s += p.string();
@@ -48,7 +42,7 @@ TEST(PlotCli, SpectrumPlot) {
   expectPicture(dir / "s.png", 900, 540);
   const auto svg = runCli("spectrum pm --hs 2 --tp 8 --json --plot " + quoted(dir / "s.svg"));
   ASSERT_EQ(svg.exitCode, 0) << svg.err;
-  EXPECT_NE(slurp(dir / "s.svg").find("<path"), std::string::npos);
+  EXPECT_NE(hullwave::test::readFile(dir / "s.svg").find("<path"), std::string::npos);
 }
 
 TEST(PlotCli, GzPlot) {
@@ -114,8 +108,8 @@ output_interval_s: 0.1
 
   const auto svg = runCli("run " + quoted(file) + " --out " + quoted(dir / "svg") + " --quiet --plots svg");
   ASSERT_EQ(svg.exitCode, 0) << svg.err;
-  EXPECT_NE(slurp(dir / "svg" / "motions.svg").find("<path"), std::string::npos);
-  EXPECT_NE(slurp(dir / "svg" / "spectra.svg").find("<path"), std::string::npos);
+  EXPECT_NE(hullwave::test::readFile(dir / "svg" / "motions.svg").find("<path"), std::string::npos);
+  EXPECT_NE(hullwave::test::readFile(dir / "svg" / "spectra.svg").find("<path"), std::string::npos);
 
   const auto none = runCli("run " + quoted(file) + " --out " + quoted(dir / "none") + " --quiet --plots none");
   ASSERT_EQ(none.exitCode, 0) << none.err;

@@ -19,12 +19,6 @@ using hullwave::test::temporaryDirectory;
 using hullwave::test::writeFile;
 
 namespace {
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 LinePlot sinePlot() {
   std::vector<double> t, a, b;
@@ -42,7 +36,7 @@ LinePlot sinePlot() {
 TEST(Plot, WritesAPngThatIsAPicture) {
   const auto file = temporaryDirectory() / "sines.png";
   sinePlot().write(file, 640, 400);
-  const std::string bytes = slurp(file);
+  const std::string bytes = hullwave::test::readFile(file);
   // The eight-byte PNG signature (PNG spec, ISO/IEC 15948, 5.2).
   ASSERT_GE(bytes.size(), 8u);
   EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
@@ -61,7 +55,7 @@ TEST(Plot, WritesAPngThatIsAPicture) {
 TEST(Plot, WritesAnSvgWithPaths) {
   const auto file = temporaryDirectory() / "sines.SVG"; // the extension is case-insensitive
   sinePlot().write(file);
-  const std::string text = slurp(file);
+  const std::string text = hullwave::test::readFile(file);
   EXPECT_NE(text.find("<svg"), std::string::npos);
   EXPECT_NE(text.find("<path"), std::string::npos);
 }

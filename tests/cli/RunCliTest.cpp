@@ -12,12 +12,6 @@ using hullwave::test::temporaryDirectory;
 using hullwave::test::writeFile;
 
 namespace {
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // The shipped box barge (30 x 10 x 4 m, 2 m draft) in a regular beam wave.
 const char* kBoxScenario = R"(name: box
@@ -39,11 +33,11 @@ TEST(RunCli, WritesTimeSeriesAndSummary) {
   const auto file = writeFile(dir, "box.yaml", kBoxScenario);
   const auto r = runCli("run '" + file.string() + "' --out '" + (dir / "out").string() + "' --quiet");
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  const std::string csv = slurp(dir / "out" / "timeseries.csv");
+  const std::string csv = hullwave::test::readFile(dir / "out" / "timeseries.csv");
   ASSERT_EQ(csv.rfind("t_s,x_m,y_m,z_m,roll_deg,pitch_deg,yaw_deg", 0), 0u) << csv.substr(0, 80);
   // One row per 0.1 s over 20 s, plus t = 0 and the header.
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 202);
-  const auto j = nlohmann::json::parse(slurp(dir / "out" / "summary.json"));
+  const auto j = nlohmann::json::parse(hullwave::test::readFile(dir / "out" / "summary.json"));
   for (const char* dof : {"surge", "sway", "heave", "roll", "pitch", "yaw"})
     for (const char* key : {"max", "mean", "std", "significant"}) EXPECT_TRUE(j[dof].contains(key)) << dof << key;
   EXPECT_EQ(j["capsized"], false);
@@ -63,7 +57,7 @@ TEST(RunCli, SeedDecompositionModelAndForwardSpeedRun) {
   const auto file = writeFile(dir, "seed.yaml", text);
   const auto r = runCli("run '" + file.string() + "' --out '" + (dir / "out").string() + "' --quiet");
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  const auto j = nlohmann::json::parse(slurp(dir / "out" / "summary.json"));
+  const auto j = nlohmann::json::parse(hullwave::test::readFile(dir / "out" / "summary.json"));
   // Held at 2 m/s for 20 s, the box has advanced about 40 m (the controller starts at speed).
   EXPECT_NEAR(j["surge"]["max"].get<double>(), 40.0, 4.0);
 }

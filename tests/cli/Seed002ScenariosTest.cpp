@@ -13,13 +13,6 @@ using hullwave::test::temporaryDirectory;
 
 namespace {
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string scenario(const std::string& spectrum) {
   return std::string(HULLWAVE_SOURCE_DIR) + "/demos/seed002/" + spectrum + ".yaml";
 }
@@ -35,7 +28,7 @@ TEST_P(Seed002Scenario, RunsForTwentySeconds) {
   const auto dir = temporaryDirectory();
   const auto r = runCli("run '" + scenario(GetParam()) + "' --duration 20 --out '" + dir.string() + "' --quiet");
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  const auto j = nlohmann::json::parse(slurp(dir / "summary.json"));
+  const auto j = nlohmann::json::parse(hullwave::test::readFile(dir / "summary.json"));
   EXPECT_EQ(j["scenario"], std::string("seed002-") + GetParam());
   EXPECT_LT(std::abs(j["sway"]["max"].get<double>()), 30.0);
   EXPECT_LT(std::abs(j["yaw"]["max"].get<double>()), 5.0);
@@ -46,7 +39,7 @@ TEST_P(Seed002Scenario, RunsForTwentySeconds) {
   bool driftOff = false;
   for (const auto& e : j["events"]) driftOff = driftOff || e["cause"] == "drift-off";
   EXPECT_FALSE(driftOff);
-  const std::string csv = slurp(dir / "timeseries.csv");
+  const std::string csv = hullwave::test::readFile(dir / "timeseries.csv");
   EXPECT_NE(csv.find("dp_x_N,dp_y_N,dp_n_Nm"), std::string::npos);
 }
 
@@ -59,7 +52,7 @@ TEST(StudyCli, WritesTheTableHeaderAndRows) {
                         "' --seeds 1 --duration 10 --quiet --out '" + (dir / "runs").string() + "' --csv '" +
                         (dir / "table.csv").string() + "'");
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  const std::string csv = slurp(dir / "table.csv");
+  const std::string csv = hullwave::test::readFile(dir / "table.csv");
   EXPECT_EQ(csv.rfind("spectrum,motion,max,mean,std\n", 0), 0u);
   EXPECT_NE(csv.find("\njonswap,surge,"), std::string::npos);
   EXPECT_NE(csv.find("\ngaussian-swell,yaw,"), std::string::npos);

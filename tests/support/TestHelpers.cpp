@@ -1,11 +1,10 @@
 #include "support/TestHelpers.h"
 
-#include <gtest/gtest.h>
-
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <sstream>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -30,7 +29,15 @@ std::filesystem::path temporaryDirectory() {
   return dir;
 }
 
-std::filesystem::path writeFile(const std::filesystem::path& dir, const std::string& name, const std::string& text) {
+std::string readFile(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::filesystem::path writeFile(const std::filesystem::path& dir, const std::string& name,
+                                const std::string& text) {
   const auto p = dir / name;
   std::ofstream(p, std::ios::binary) << text;
   return p;
@@ -44,14 +51,8 @@ CommandResult runCli(const std::string& arguments) {
   const int status = std::system(cmd.c_str());
   CommandResult r;
   r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  auto slurp = [](const std::filesystem::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  };
-  r.out = slurp(out);
-  r.err = slurp(err);
+  r.out = readFile(out);
+  r.err = readFile(err);
   std::filesystem::remove_all(dir);
   return r;
 }

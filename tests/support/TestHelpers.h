@@ -17,6 +17,9 @@ std::filesystem::path sharedData(const std::string& relative);
 /// A fresh, empty directory under the system temp directory, unique to this test.
 std::filesystem::path temporaryDirectory();
 
+/// The whole content of a file (bytes as they are; empty when it cannot be read).
+std::string readFile(const std::filesystem::path& file);
+
 /// Writes `text` to `dir/name` and returns the path.
 std::filesystem::path writeFile(const std::filesystem::path& dir, const std::string& name,
                                 const std::string& text);

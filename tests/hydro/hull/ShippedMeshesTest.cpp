@@ -23,13 +23,6 @@ namespace {
 
 const std::filesystem::path kMeshDir = std::filesystem::path(HULLWAVE_SOURCE_DIR) / "meshes";
 
-std::string readAll(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 float floatAt(const std::string& bytes, std::size_t offset) {
   std::uint32_t word = 0;
   for (int b = 3; b >= 0; --b) word = (word << 8) | static_cast<unsigned char>(bytes[offset + b]);
@@ -47,7 +40,7 @@ TEST(ShippedMeshes, FilesAreWhatTheGeneratorWrites) {
   for (const auto& entry : shippedMeshes()) {
     SCOPED_TRACE(entry.name);
     const auto mesh = entry.generate();
-    const std::string stl = readAll(kMeshDir / (entry.name + ".stl"));
+    const std::string stl = test::readFile(kMeshDir / (entry.name + ".stl"));
     ASSERT_EQ(stl.size(), 84 + 50 * mesh.triangleCount()) << "shipped STL has another triangle count";
     ASSERT_EQ(countAt(stl), mesh.triangleCount());
     // Corners as float32: the STL stores exactly static_cast<float> of the generated doubles.
@@ -58,7 +51,7 @@ TEST(ShippedMeshes, FilesAreWhatTheGeneratorWrites) {
           if (floatAt(stl, 84 + 50 * t + 12 + 12 * c + 4 * k) != static_cast<float>(mesh.corner(t, c)[k]))
             ++mismatches;
     EXPECT_EQ(mismatches, 0u);
-    const std::string yaml = readAll(kMeshDir / (entry.name + ".yaml"));
+    const std::string yaml = test::readFile(kMeshDir / (entry.name + ".yaml"));
     EXPECT_EQ(yaml, sidecarYaml(entry, mesh, sidecarFor(entry, mesh)));
   }
 }
@@ -78,8 +71,8 @@ TEST(ShippedMeshes, WriterRoundTripsByteForByte) {
   const auto dir = test::temporaryDirectory();
   const auto& entry = shippedMeshes().front();
   writeShippedMesh(entry, dir);
-  EXPECT_EQ(readAll(dir / (entry.name + ".stl")), readAll(kMeshDir / (entry.name + ".stl")));
-  EXPECT_EQ(readAll(dir / (entry.name + ".yaml")), readAll(kMeshDir / (entry.name + ".yaml")));
+  EXPECT_EQ(test::readFile(dir / (entry.name + ".stl")), test::readFile(kMeshDir / (entry.name + ".stl")));
+  EXPECT_EQ(test::readFile(dir / (entry.name + ".yaml")), test::readFile(kMeshDir / (entry.name + ".yaml")));
 }
 
 TEST(ShippedMeshes, ObjWriterKeepsTheWeldedMesh) {
