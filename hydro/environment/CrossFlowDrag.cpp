@@ -41,11 +41,7 @@ Wrench CrossFlowDrag::compute(const RigidBodyState& state, double) {
   const double psi = headingAngle(state.pose.rotation);
   const Eigen::Vector2d rel = relativeFlowInHeadingAxes(settings_.currentVelocity, state);
   const Eigen::Vector3d f = headingAxesLoad(rel.x(), rel.y(), state.angularVelocity.z());
-  const double c = std::cos(psi), sn = std::sin(psi);
-  Wrench w;
-  w.force = Eigen::Vector3d(c * f.x() - sn * f.y(), sn * f.x() + c * f.y(), 0.0);
-  w.moment = Eigen::Vector3d(0, 0, f.z());
-  return w;
+  return headingAxesWrench(f.x(), f.y(), f.z(), psi);
 }
 
 } // namespace hullwave

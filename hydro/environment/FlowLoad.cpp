@@ -31,18 +31,21 @@ Eigen::Vector2d relativeFlowInHeadingAxes(const Eigen::Vector3d& flow, const Rig
   return {c * rel.x() + s * rel.y(), -s * rel.x() + c * rel.y()};
 }
 
+Wrench headingAxesWrench(double X, double Y, double N, double psi) {
+  const double c = std::cos(psi), s = std::sin(psi);
+  Wrench w;
+  w.force = Eigen::Vector3d(c * X - s * Y, s * X + c * Y, 0.0);
+  w.moment = Eigen::Vector3d(0.0, 0.0, N);
+  return w;
+}
+
 Wrench flowLoad(const Eigen::Vector2d& v, double psi, double rho, const ProjectedAreas& a,
                 const LoadCoefficientTable& table) {
-  Wrench w;
   const double speedSquared = v.squaredNorm();
-  if (!(speedSquared > 0.0)) return w; // no relative flow, no load (and no undefined angle)
+  if (!(speedSquared > 0.0)) return {}; // no relative flow, no load (and no undefined angle)
   const double q = 0.5 * rho * speedSquared;
   const LoadCoefficients c = table.at(std::atan2(v.y(), v.x()));
-  const double fx = q * a.frontal * c.surge, fy = q * a.lateral * c.sway;
-  const double cs = std::cos(psi), sn = std::sin(psi);
-  w.force = Eigen::Vector3d(cs * fx - sn * fy, sn * fx + cs * fy, 0.0);
-  w.moment = Eigen::Vector3d(0.0, 0.0, q * a.lateral * a.length * c.yaw);
-  return w;
+  return headingAxesWrench(q * a.frontal * c.surge, q * a.lateral * c.sway, q * a.lateral * a.length * c.yaw, psi);
 }
 
 } // namespace hullwave

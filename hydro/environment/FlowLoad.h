@@ -28,6 +28,10 @@ double headingAngle(const Eigen::Quaterniond& attitude);
 /// Relative flow velocity (flow minus ship) in the heading axes: (V_rx, V_ry).
 Eigen::Vector2d relativeFlowInHeadingAxes(const Eigen::Vector3d& flowVelocity, const RigidBodyState& state);
 
+/// A horizontal load given in the heading axes (X along the ship, Y to port, N about the vertical)
+/// as a hydro-frame Wrench: the force turned by the heading psi about the vertical.
+Wrench headingAxesWrench(double X, double Y, double N, double heading);
+
 /// The load for a relative flow velocity given in heading axes, returned in the hydro frame.
 Wrench flowLoad(const Eigen::Vector2d& relativeFlow, double heading, double density, const ProjectedAreas& areas,
                 const LoadCoefficientTable& table);

@@ -55,11 +55,7 @@ Wrench WaveDriftLoad::compute(const RigidBodyState& state, double) {
     const double r = 0.5 * (1.0 - std::cos(kPi * std::max(0.0, state.time) / settings_.ramp));
     f *= r * r;
   }
-  const double c = std::cos(psi), s = std::sin(psi);
-  Wrench w;
-  w.force = Eigen::Vector3d(c * f.x() - s * f.y(), s * f.x() + c * f.y(), 0.0);
-  w.moment = Eigen::Vector3d(0.0, 0.0, f.z());
-  return w;
+  return headingAxesWrench(f.x(), f.y(), f.z(), psi);
 }
 
 } // namespace hullwave
