@@ -7,6 +7,7 @@
 #include "hydro/forces/ImplicitAddedMass.h"
 #include "hydro/seakeeping/MotionRao.h"
 #include "hydro/seakeeping/WamitOutput.h"
+#include "tests/hydro/seakeeping/FpsoRun.h"
 #include "tests/support/TestHelpers.h"
 
 #include <cmath>
@@ -101,18 +102,12 @@ TEST(Cummins, ForcedHarmonicMotionGivesTheWamitCoefficientsBack) {
 // Differences: the fit (B within 1.1%, A within 0.3%: StateSpaceTest / above) and the time
 // integration (phase error ~ (w h)^2 / 24 per step); 2% asserted.
 TEST(Cummins, TimeDomainResponseEqualsTheFrequencyDomainRao) {
-  const auto one = test::sharedData("data/wamit/fpso/fpso.1");
-  const auto three = test::sharedData("data/wamit/fpso/fpso.3");
-  const auto hst = test::sharedData("data/wamit/fpso/fpso.hst");
-  if (one.empty() || three.empty() || hst.empty())
-    GTEST_SKIP() << "../shared/data/wamit/fpso/fpso.{1,3,hst} absent";
-  const WamitRadiation r = readWamitRadiation(one);
-  const WamitWaveTable x = readWamitExcitation(three);
-  const Matrix6 c = readWamitHydrostatics(hst);
-  const double mass = 1025.0 * 97960.9;
-  const Eigen::Vector3d cog(0, 0, -1);
-  const Eigen::Matrix3d ig = (mass * Eigen::Vector3d(16.28 * 16.28, 54.0 * 54.0, 54.0 * 54.0)).asDiagonal();
-  const Matrix6 m = rigidBodyMassMatrixAboutOrigin(mass, cog, inertiaAboutOrigin(mass, cog, ig));
+  Fpso run;
+  if (!loadFpso(run)) GTEST_SKIP() << "../shared/data/wamit/fpso/fpso.{1,3,4,hst} absent";
+  const WamitRadiation& r = run.radiation;
+  const WamitWaveTable& x = run.excitation;
+  const Matrix6& c = run.restoring;
+  const Matrix6 m = fpsoMassMatrix(false); // radii about the centre of gravity, as WamitRaoTest shows
   RetardationSettings rs;
   rs.duration = 100.0;
   const auto k = std::make_shared<RetardationFunction>(RetardationFunction::fromRadiation(r, rs));

@@ -5,6 +5,7 @@
 #include "hydro/core/Error.h"
 #include "hydro/seakeeping/ImportedRao.h"
 #include "hydro/seakeeping/NemohResults.h"
+#include "tests/hydro/seakeeping/FpsoRun.h"
 #include "tests/support/TestHelpers.h"
 
 #include <cmath>
@@ -100,14 +101,11 @@ TEST(NemohReader, MatricesAndRunDirectory) {
 // relative) is amplified at most by the resonance factor 1/(2 zeta) of the lightest-damped mode
 // (roll, |xi| changes by ~2e-5 per 1e-7 of w near 14 s): 1e-4 relative bounds the difference.
 TEST(NemohReader, FpsoWrittenInNemohFormatGivesTheSameRaos) {
-  const auto one = test::sharedData("data/wamit/fpso/fpso.1");
-  const auto three = test::sharedData("data/wamit/fpso/fpso.3");
-  const auto hst = test::sharedData("data/wamit/fpso/fpso.hst");
-  if (one.empty() || three.empty() || hst.empty())
-    GTEST_SKIP() << "../shared/data/wamit/fpso/fpso.{1,3,hst} absent";
-  const WamitRadiation r = readWamitRadiation(one);
-  const WamitWaveTable x = readWamitExcitation(three);
-  const Matrix6 c = readWamitHydrostatics(hst);
+  Fpso run;
+  if (!loadFpso(run)) GTEST_SKIP() << "../shared/data/wamit/fpso/fpso.{1,3,4,hst} absent";
+  const WamitRadiation& r = run.radiation;
+  const WamitWaveTable& x = run.excitation;
+  const Matrix6& c = run.restoring;
   const auto dir = test::temporaryDirectory();
   {
     std::ofstream out(dir / "RadiationCoefficients.tec");

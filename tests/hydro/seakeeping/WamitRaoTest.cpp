@@ -6,6 +6,7 @@
 #include "hydro/seakeeping/ImportedRao.h"
 #include "hydro/seakeeping/MotionRao.h"
 #include "hydro/seakeeping/WamitOutput.h"
+#include "tests/hydro/seakeeping/FpsoRun.h"
 #include "tests/support/TestHelpers.h"
 
 #include <cmath>
@@ -15,39 +16,6 @@
 
 namespace hullwave {
 namespace {
-
-struct Fpso {
-  WamitRadiation radiation;
-  WamitWaveTable excitation, motions;
-  Matrix6 restoring;
-  Matrix6 mass;
-};
-
-// The run of the README: rho 1025, g 9.81, ULEN 1; V = 97960.9 m^3, CoG (0, 0, -1) m,
-// R44 = 0.37 B, R55 = R66 = 0.27 Lpp (B 44 m, Lpp 200 m). The data say the radii are about the
-// centre of gravity (I_O = m (R^2 + zG^2) for roll and pitch): see RollDiffersOnlyByAConstant...
-// below, where radii about the origin put the roll resonance 4.8% off against 0.34%.
-Matrix6 fpsoMassMatrix(bool radiiAboutOrigin) {
-  const double mass = 1025.0 * 97960.9;
-  const Eigen::Vector3d cog(0, 0, -1.0);
-  const Eigen::Vector3d radii(0.37 * 44.0, 0.27 * 200.0, 0.27 * 200.0);
-  const Eigen::Matrix3d diag = (mass * radii.array().square()).matrix().asDiagonal();
-  const Eigen::Matrix3d inertiaO = radiiAboutOrigin ? diag : inertiaAboutOrigin(mass, cog, diag);
-  return rigidBodyMassMatrixAboutOrigin(mass, cog, inertiaO);
-}
-
-bool loadFpso(Fpso& f) {
-  const auto one = test::sharedData("data/wamit/fpso/fpso.1");
-  const auto three = test::sharedData("data/wamit/fpso/fpso.3");
-  const auto four = test::sharedData("data/wamit/fpso/fpso.4");
-  const auto hst = test::sharedData("data/wamit/fpso/fpso.hst");
-  if (one.empty() || three.empty() || four.empty() || hst.empty()) return false;
-  f.radiation = readWamitRadiation(one);
-  f.excitation = readWamitExcitation(three);
-  f.motions = readWamitMotions(four);
-  f.restoring = readWamitHydrostatics(hst);
-  return true;
-}
 
 // Worst relative amplitude error | |xi| - |xi_WAMIT| | / |xi_WAMIT| of one DOF over the periods
 // at or above minPeriod where WAMIT's RAO is at least 1% of that DOF's largest value at that
