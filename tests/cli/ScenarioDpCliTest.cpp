@@ -141,18 +141,21 @@ duration_s: 200
   EXPECT_LE(std::abs(j["loads"]["dp"]["y_N"]["max"].get<double>()), 2000.0 + 1e-6);
 }
 
-// The wave filter: the same box, PID (w_c = 0.1 rad/s) and irregular beam sea (Hs 0.6 m, Tp 4 s:
-// first-order sway at 1.1-2.5 rad/s) with and without the 2nd-order low-pass at w_f = 0.5 rad/s
-// (5 w_c). Measured: thrust std 5011 N filtered against 8399 N unfiltered (0.60), sway std
-// 0.322 m against 0.252 m (1.28). Stated and asserted: the filter lowers the thrust std (below
-// 0.75 of the unfiltered: a margin for the sea seed) and costs at most 1.5 times the sway error.
-// Not met: the issue's "well below"; the cascaded low-pass passes (w_f/w)^2 of the position but the
-// PD term acts on its velocity, which passes w (w_f/w)^2 (an observer with a wave model is needed).
+// The wave filter: the same box, PID (w_c = 0.1 rad/s) and irregular beam sea (Hs 0.6 m, Tp 6 s:
+// first-order sway at 0.8-2 rad/s) with and without the 2nd-order low-pass at w_f = 0.5 rad/s
+// (5 w_c). Split at 0.6 rad/s, the unfiltered thrust std of 7898 N is 7796 N of wave-frequency
+// thrust (chasing the waves) and 1211 N of low-frequency thrust (holding the ship against the slow
+// second-order force); the filter leaves 2161 N in all (0.27). Over sea seeds 1-4 the ratio was
+// 0.27-0.30 and the sway std 1.11-1.15 times the unfiltered one: the filter's phase lag at w_c
+// (about 2 zeta w_c / w_f = 0.28 rad) takes damping from the position loop. Asserted: thrust std
+// below 0.35 of the unfiltered (the seed spread plus a margin) and sway std at most 1.2 times.
+// In a Tp 4 s sea the same box's unfiltered thrust is half low-frequency (the slow drift grows as
+// the waves shorten), which no wave filter should remove: there the ratio is 0.60.
 TEST(ScenarioDp, WaveFilterCutsThrustStdWithoutLosingPosition) {
   const std::string sea = R"(sea:
   spectrum: jonswap
   hs_m: 0.6
-  tp_s: 4.0
+  tp_s: 6.0
   direction_deg: 90
   components: 48
   seed: 3
@@ -168,8 +171,8 @@ controller:
   const auto filtered = runScenarioText("filtered", kBox + sea + "  wave_filter_cutoff_rad_s: 0.5\n");
   const double rawThrust = raw["loads"]["dp"]["y_N"]["std"].get<double>();
   const double filteredThrust = filtered["loads"]["dp"]["y_N"]["std"].get<double>();
-  EXPECT_LT(filteredThrust, 0.75 * rawThrust) << rawThrust << " " << filteredThrust;
-  EXPECT_LE(filtered["sway"]["std"].get<double>(), 1.5 * raw["sway"]["std"].get<double>());
+  EXPECT_LT(filteredThrust, 0.35 * rawThrust) << rawThrust << " " << filteredThrust;
+  EXPECT_LE(filtered["sway"]["std"].get<double>(), 1.2 * raw["sway"]["std"].get<double>());
 }
 
 // Bad controller input: errors name the key path and the range.
