@@ -109,7 +109,7 @@ PartResponse HeadTransverseDecomposition::part(double a, double kx, double ky, d
     double b33 = 0.0, b22 = 0.0, b44 = 0.0;
     if (w > 0.0 && s.beam > 0.0) {
       b33 = sectionalWaveDamping(heaveWaveAmplitudeRatio(kr, s.beam, s.meanDraft()), w, rho, g);
-      b22 = sectionalWaveDamping(swayWaveAmplitudeRatio(kr, s.draft), w, rho, g);
+      b22 = sectionalWaveDamping(swayWaveAmplitudeRatio(kr, s.beam, s.draft), w, rho, g);
       b44 = sectionalWaveDamping(rollWaveAmplitudeRatio(kr, s.draft, G.z() - s.waterlineZ), w, rho, g);
     }
     const cd f3 = (rho * g * s.beam * sinc(0.5 * ky * s.beam) - w * w * b * b33 - cd(0.0, w * b33)) *

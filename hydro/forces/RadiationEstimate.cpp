@@ -101,8 +101,8 @@ RadiationEstimate estimateRadiation(const TriangleMesh& hull, const MassProperti
                        : 0.0;
       };
       auto swayB = [&](double w) {
-        return w > 0.0 ? sectionalWaveDamping(swayWaveAmplitudeRatio(w * w / o.gravity, s.draft), w, o.density,
-                                              o.gravity) *
+        return w > 0.0 ? sectionalWaveDamping(swayWaveAmplitudeRatio(w * w / o.gravity, s.beam, s.draft), w,
+                                              o.density, o.gravity) *
                              s.width
                        : 0.0;
       };

@@ -8,11 +8,11 @@
 namespace hullwave {
 
 double heaveWaveAmplitudeRatio(double k, double beam, double meanDraft) {
-  return std::abs(std::sin(0.5 * k * beam)) * std::exp(-k * meanDraft);
+  return 2.0 * std::abs(std::sin(0.5 * k * beam)) * std::exp(-k * meanDraft);
 }
 
-double swayWaveAmplitudeRatio(double k, double draft) {
-  return 0.5 * (1.0 - std::exp(-k * draft));
+double swayWaveAmplitudeRatio(double k, double beam, double draft) {
+  return 2.0 * std::abs(std::sin(0.5 * k * beam)) * (1.0 - std::exp(-k * draft));
 }
 
 double rollWaveAmplitudeRatio(double k, double draft, double zG) {

@@ -5,23 +5,30 @@
 // Abar z_a to each side, and the power they carry away, 2 * (1/2) rho g (Abar z_a)^2 c_g with
 // c_g = g / (2 w) (deep water), equals the mean power (1/2) b w^2 z_a^2 of the damping force, so
 //     b(w) = rho g^2 Abar^2 / w^3     (per metre of length).
-// The amplitude ratios Abar are not computed by a potential-flow solver here; they are the
-// far-field of sources spread over the section's moving boundary (thin-section approximation,
-// derived in docs/force-models.md), with k = w^2 / g:
-//   heave  (sources over the waterline breadth B at the mean depth T* = S / B):
-//          Abar3 = |sin(k B / 2)| e^{-k T*}                    -> k B / 2 as w -> 0 (exact limit)
-//   sway   (a vertical strip of depth T):  Abar2 = (1 - e^{-k T}) / 2   -> k T / 2
-//   roll   (the side swinging about G at height zG above the waterline, z <= 0 in the water):
-//          Abar4 = (k / 2) |int_{-T}^{0} (z - zG) e^{k z} dz|   (per radian)
-// The low-frequency limits follow from continuity alone (the volume the section displaces per
-// second leaves as the waves' volume flux w Abar z_a / k on each side), so they are exact; at
-// higher frequencies these are estimates of the right order, not Lewis-form or panel results.
+// The amplitude ratios Abar are not computed by a potential-flow solver here. Heave and sway come
+// from Haskind's relation in two dimensions (Newman 1977, Marine Hydrodynamics, ch. 6.18): the
+// exciting force of waves from one side is |X_j| = rho g Abar_j / k, so Abar_j = k |X_j| / (rho g),
+// with X_j the Froude-Krylov force of a rectangular section of the same waterline breadth B and
+// draught (k = w^2 / g; diffraction neglected, as seed 001 neglects it):
+//   heave  X3 = rho g B sinc-like:  Abar3 = 2 |sin(k B / 2)| e^{-k T*}   (T* = S / B)  -> k B
+//   sway   X2 = 2 rho g sin(k B/2) (1 - e^{-kT}) / k:  Abar2 = 2 |sin(k B / 2)| (1 - e^{-k T})
+// The heave limit k B as w -> 0 is exact (X3 -> rho g B). Against Frank's close-fit method on
+// rectangles of B/T = 1, 3.6 and 5 (tests/hydro/forces/SectionalWaveDampingTest.cpp) Abar3 is
+// 0.9-1.4 times the panel value for k B / 2 <= 1.5, Abar2 0.53-0.99 times for B/T >= 3.6 (the
+// missing diffraction: at low frequency it adds the added mass a22 / (rho S) to the sway force).
+// An earlier version took the low-frequency limits from the displaced volume flux leaving as
+// the waves' flux on each side (k B / 2): that misses the flux into the rising free surface and
+// gave a quarter of the heave damping.
+// Roll (the side swinging about G at height zG above the waterline, z <= 0 in the water) keeps the
+// thin-side estimate Abar4 = (k / 2) |int_{-T}^{0} (z - zG) e^{k z} dz| (per radian): of the right
+// order for narrow sections only (the bottom's part is missing); radiation is a small part of the
+// roll damping, whose bulk is viscous (RadiationEstimate.h, seed 001's b44 plus its viscous term).
 #include "hydro/core/Constants.h"
 
 namespace hullwave {
 
 double heaveWaveAmplitudeRatio(double waveNumber, double beam, double meanDraft);
-double swayWaveAmplitudeRatio(double waveNumber, double draft);
+double swayWaveAmplitudeRatio(double waveNumber, double beam, double draft);
 /// `centreOfGravityHeight` is z_G - z_waterline (m; negative when G is below the water).
 double rollWaveAmplitudeRatio(double waveNumber, double draft, double centreOfGravityHeight);
 
