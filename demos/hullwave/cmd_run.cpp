@@ -143,8 +143,9 @@ int runAll(const RunOptions& o) {
                 << (dir / "summary.json").string() << '\n';
       for (const auto& p : written) std::cerr << "  plot: " << p.string() << '\n';
       for (int i = 0; i < 6; ++i)
-        std::cerr << "  " << std::setw(6) << names[i] << ": significant " << std::setprecision(3)
-                  << r.motions[i].significant << (i < 3 ? " m" : " deg") << ", max " << r.motions[i].max << '\n';
+        std::cerr << "  " << std::setw(6) << names[i] << ": mean " << std::setprecision(3) << r.motions[i].mean
+                  << ", from " << r.motions[i].min << " to " << r.motions[i].max << ", significant amplitude "
+                  << r.motions[i].significant << (i < 3 ? " m" : " deg") << " (2 std about the mean)\n";
       std::cerr << "  capsized: " << (r.capsized ? "yes" : "no") << '\n';
     }
   }

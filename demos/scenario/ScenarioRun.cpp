@@ -17,19 +17,22 @@ namespace {
 
 const char* const kDofNames[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 
-/// Running mean and variance (Welford 1962), and the maximum.
+/// Running mean and variance (Welford 1962), and the extremes.
 struct Accumulator {
   std::size_t n = 0;
-  double mean = 0, m2 = 0, max = -std::numeric_limits<double>::infinity();
+  double mean = 0, m2 = 0, min = std::numeric_limits<double>::infinity(),
+         max = -std::numeric_limits<double>::infinity();
   void add(double x) {
     ++n;
     const double d = x - mean;
     mean += d / double(n);
     m2 += d * (x - mean);
+    min = std::min(min, x);
     max = std::max(max, x);
   }
   MotionStatistics statistics() const {
     MotionStatistics s;
+    s.min = n ? min : 0;
     s.max = n ? max : 0;
     s.mean = mean;
     s.std = n > 1 ? std::sqrt(m2 / double(n - 1)) : 0.0;
@@ -136,7 +139,8 @@ RunResult runScenario(const Scenario& sc, const std::filesystem::path& out, cons
                       {"GMt_m", eq.transverseMetacentricHeight}};
   for (int i = 0; i < 6; ++i) {
     const auto& m = result.motions[i];
-    j[kDofNames[i]] = {{"max", m.max},
+    j[kDofNames[i]] = {{"min", m.min},
+                       {"max", m.max},
                        {"mean", m.mean},
                        {"std", m.std},
                        {"significant", m.significant},

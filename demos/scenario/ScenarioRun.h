@@ -14,7 +14,7 @@
 namespace hullwave::scenario {
 
 struct MotionStatistics {
-  double max = 0, mean = 0, std = 0;
+  double min = 0, max = 0, mean = 0, std = 0;
   /// Significant amplitude 2 std (= 2 sqrt(m0), the mean of the highest third of the amplitudes
   /// of a narrow-band Gaussian response; Journee & Massie 2001, eq. 5.68).
   double significant = 0;
