@@ -125,7 +125,9 @@ ScenarioSimulation::ScenarioSimulation(const Scenario& sc, double seaRecordLengt
     if (sc.ship.speed > 0) decay.horizontalDecayRate[0] = 0.0;
     addHorizontalDecay(decay, M, r);
     hydro.setRadiation(r);
-    hydro.addLoad(std::make_shared<HeadTransverseDecompositionLoad>(model, waves_));
+    auto seed001 = std::make_shared<HeadTransverseDecompositionLoad>(model, waves_);
+    seed001->setRamp(sc.waveRamp);
+    hydro.addLoad(seed001);
   }
   if (sc.ship.speed > 0) {
     // Calm-water resistance (ITTC 1957 with a form factor) and a thrust controller holding the speed.

@@ -1,6 +1,7 @@
 #include "hydro/forces/FroudeKrylovForce.h"
 
 #include "hydro/core/Error.h"
+#include "hydro/waves/WaveRamp.h"
 
 #include <algorithm>
 #include <cmath>
@@ -76,9 +77,7 @@ void FroudeKrylovForce::setRamp(double seconds) {
 }
 
 double FroudeKrylovForce::rampFactor(double time) const {
-  if (!(ramp_ > 0.0) || time >= ramp_) return 1.0;
-  if (time <= 0.0) return 0.0;
-  return 0.5 * (1.0 - std::cos(kPi * time / ramp_));
+  return waveRampFactor(time, ramp_);
 }
 
 Wrench FroudeKrylovForce::compute(const RigidBodyState& state) {

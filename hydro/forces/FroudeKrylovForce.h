@@ -48,8 +48,7 @@ public:
   const TriangleMesh& hull() const { return hull_; }
   void setWaves(std::shared_ptr<const WaveField> waves);
   /// Ramps the incident wave in over `seconds` (0: off): elevation and dynamic pressure are scaled
-  /// by r(t) = (1 - cos(pi t / T)) / 2 for t < T, the usual start-up ramp of time-domain seakeeping
-  /// codes, which avoids the transient drift of a hull released at rest into a running sea.
+  /// by waveRampFactor (hydro/waves/WaveRamp.h). Throws Error for a negative or non-finite time.
   void setRamp(double seconds);
   double rampFactor(double time) const;
   /// Arithmetic of the wave kernel for this hull's pressure (default Float: see the file comment).

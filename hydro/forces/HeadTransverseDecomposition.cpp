@@ -5,6 +5,7 @@
 #include "hydro/forces/SectionalWaveDamping.h"
 #include "hydro/hydrostatics/HullDatum.h"
 #include "hydro/hydrostatics/HullHydrostatics.h"
+#include "hydro/waves/WaveRamp.h"
 
 #include <cmath>
 #include <sstream>
@@ -236,6 +237,11 @@ HeadTransverseDecompositionLoad::HeadTransverseDecompositionLoad(
   require(waves_ != nullptr, "seed001 load: no wave field given");
 }
 
+void HeadTransverseDecompositionLoad::setRamp(double seconds) {
+  require(seconds >= 0.0 && std::isfinite(seconds), "seed001 load: wave ramp duration must be >= 0 s");
+  ramp_ = seconds;
+}
+
 Wrench HeadTransverseDecompositionLoad::compute(const RigidBodyState& state, double) {
   const DecompositionHull& h = model_->hull();
   const Eigen::Matrix3d R = state.pose.rotation.toRotationMatrix();
@@ -243,7 +249,8 @@ Wrench HeadTransverseDecompositionLoad::compute(const RigidBodyState& state, dou
   const double psi = std::atan2(xAxis.y(), xAxis.x());
   const double U = xAxis.dot(state.linearVelocity);
   const Eigen::Vector3d G = state.centreOfGravityWorld();
-  const Vector6d F = model_->excitation(*waves_, G.head<2>(), psi, state.time, U);
+  const Vector6d F =
+      waveRampFactor(state.time, ramp_) * model_->excitation(*waves_, G.head<2>(), psi, state.time, U);
 
   const Attitude now = attitudeOf(state.pose), rest = attitudeOf(h.equilibrium);
   const double heave = G.z() - h.equilibrium.toWorld(h.centreOfGravity).z();

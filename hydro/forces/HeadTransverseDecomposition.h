@@ -146,17 +146,21 @@ private:
 /// buoyancy m g (world up), linear restoring about the equilibrium (-C33 dz in world z, -C44 phi
 /// and -C55 theta about the body x and y axes, phi and theta the heel and trim relative to the
 /// equilibrium's), and the decomposed excitation of every wave component at the ship's present
-/// position, heading and surge speed.
+/// position, heading and surge speed (ramped in when setRamp was given a duration).
 class HeadTransverseDecompositionLoad : public LoadModel {
 public:
   HeadTransverseDecompositionLoad(std::shared_ptr<const HeadTransverseDecomposition> model,
                                   std::shared_ptr<const WaveField> waves);
   std::string name() const override { return "seed001"; }
   Wrench compute(const RigidBodyState& state, double timeStep) override;
+  /// Ramps the wave excitation in over `seconds` (0: off) with waveRampFactor (hydro/waves/
+  /// WaveRamp.h), as the pressure model ramps its waves. Throws Error for a negative or non-finite time.
+  void setRamp(double seconds);
 
 private:
   std::shared_ptr<const HeadTransverseDecomposition> model_;
   std::shared_ptr<const WaveField> waves_;
+  double ramp_ = 0.0;
 };
 
 } // namespace hullwave

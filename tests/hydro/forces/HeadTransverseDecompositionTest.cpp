@@ -180,6 +180,37 @@ TEST(HeadTransverseDecomposition, TimeDomainLoadSettlesOnTheSteadyHeaveAmplitude
   EXPECT_NEAR(wr.moment.norm(), 0.0, 1e-6);
 }
 
+TEST(HeadTransverseDecomposition, LoadRampsTheWaveExcitationInLikeThePressureModel) {
+  // With a ramp of T = 20 s the excitation part of the load (the wrench minus its static part,
+  // buoyancy and restoring, which do not depend on time) is r(t) = (1 - cos(pi t / T)) / 2 of the
+  // unramped one: 0 at t = 0, 1/2 at t = T / 2, 1 from T on. Exact up to rounding (1e-9 relative).
+  const double w = 0.9;
+  auto model = std::make_shared<HeadTransverseDecomposition>(boxModel(DecompositionVariant::Physical));
+  WaveComponent c;
+  c.amplitude = 0.5;
+  c.omega = w;
+  c.waveNumber = w * w / kStandardGravity;
+  c.direction = 0.75 * kPi;
+  auto waves = std::make_shared<WaveField>(std::vector<WaveComponent>{c});
+  HeadTransverseDecompositionLoad unramped(model, waves), ramped(model, waves);
+  ramped.setRamp(20.0);
+  RigidBodyState s;
+  s.pose = boxPose();
+  s.centreOfGravity = boxMass().centreOfGravity;
+  const Wrench still = ramped.compute(s, 0.01); // t = 0: no wave force yet
+  for (const auto& [t, r] : std::vector<std::pair<double, double>>{{10.0, 0.5}, {20.0, 1.0}, {27.0, 1.0}}) {
+    s.time = t;
+    const Wrench full = unramped.compute(s, 0.01), part = ramped.compute(s, 0.01);
+    const Eigen::Vector3d wave = full.force - still.force, waveMoment = full.moment - still.moment;
+    EXPECT_GT(wave.norm(), 1e3) << "t = " << t; // a real wave force, not a vacuous comparison
+    EXPECT_NEAR((part.force - still.force - r * wave).norm(), 0.0, 1e-9 * full.force.norm()) << "t = " << t;
+    EXPECT_NEAR((part.moment - still.moment - r * waveMoment).norm(), 0.0, 1e-9 * (1.0 + full.moment.norm()))
+        << "t = " << t;
+  }
+  EXPECT_THROW(ramped.setRamp(-1.0), Error);
+  EXPECT_THROW(ramped.setRamp(std::nan("")), Error);
+}
+
 TEST(HeadTransverseDecomposition, BadInputNamesTheValue) {
   DecompositionHull h = decompositionHull(meshgen::boxBarge(kL, kB, kD, 2), boxMass(), boxPose(), 10);
   DecompositionSettings s;
