@@ -188,14 +188,18 @@ StripHydrodynamics StripTheory::radiation(const std::vector<SectionRadiation>& s
   return h;
 }
 
-ComplexVector6 StripTheory::excitationAt(const std::vector<SectionRadiation>& sol, double omega, double we,
-                                         double heading, double U) const {
+StripExcitation StripTheory::excitationAt(const std::vector<SectionRadiation>& sol, double omega, double we,
+                                          double heading, double U) const {
   require(sol.size() == sections_.size(), "strip theory: section solutions do not match the sections");
   const double k = omega * omega / options_.gravity, rho = options_.density, g = options_.gravity;
   const double cb = std::cos(heading), sb = std::sin(heading);
   // The diffraction factor rho w_e w carries the sign of the encounter frequency (header).
   const double weSigned = encounterFrequency(omega, heading, U) < 0.0 ? -we : we;
-  ComplexVector6 X = ComplexVector6::Zero();
+  // Taylor's added-mass part of the long-wave surge force, relative to its Froude-Krylov part.
+  const double surgeDiffraction = options_.surgeAddedMassFraction * massValue_ / (rho * stripVolume_);
+  StripExcitation X;
+  ComplexVector6& F = X.froudeKrylov;
+  ComplexVector6& D = X.diffraction;
   for (std::size_t s = 0; s < sol.size(); ++s) {
     const SectionContour& c = sections_[s];
     const Complex phase = std::exp(-kI * (k * c.x * cb));
@@ -214,9 +218,9 @@ ComplexVector6 StripTheory::excitationAt(const std::vector<SectionRadiation>& so
       df[0] += sol[s].potential(static_cast<Eigen::Index>(i), 0) * odd;
       df[2] += sol[s].potential(static_cast<Eigen::Index>(i), 2) * odd;
       // int_S e^{kz} cos(k y sin beta) dA = oint F n_y dl, F = y e^{kz} sinc(k y sin beta).
-      const double F = y * e * sinc(k * y * sb);
-      surge += 2.0 * F * ny * L;
-      surgeMoment += 2.0 * zBody * F * ny * L;
+      const double Fy = y * e * sinc(k * y * sb);
+      surge += 2.0 * Fy * ny * L;
+      surgeMoment += 2.0 * zBody * Fy * ny * L;
     }
     const double dx = c.width;
     Complex f[3], h[3];
@@ -224,27 +228,41 @@ ComplexVector6 StripTheory::excitationAt(const std::vector<SectionRadiation>& so
       f[m] = -rho * g * phase * fk[m];
       h[m] = rho * weSigned * omega * phase * df[m];
     }
-    // Froude-Krylov times (1 + A11 / (rho V)): the long-wave diffraction force of the surge added
-    // mass in the fluid's horizontal acceleration (G. I. Taylor's / Morison's inertia force).
-    const Complex surgeFactor = kI * k * cb * rho * g * phase *
-                                (1.0 + options_.surgeAddedMassFraction * massValue_ / (rho * stripVolume_));
-    X(0) += surgeFactor * surge * dx;
-    X(1) += (f[0] + h[0]) * dx;
-    X(2) += (f[1] + h[1]) * dx;
-    X(3) += (f[2] + h[2]) * dx;
-    X(4) += (-(c.x * (f[1] + h[1]) + U / (kI * we) * h[1]) + surgeFactor * surgeMoment) * dx;
-    X(5) += (c.x * (f[0] + h[0]) + U / (kI * we) * h[0]) * dx;
+    // Froude-Krylov surge force (the volume integral of -dp/dx) and its moment; times A11 / (rho V)
+    // the long-wave diffraction force of the surge added mass in the fluid's horizontal
+    // acceleration (G. I. Taylor's / Morison's inertia force).
+    const Complex surgeFk = kI * k * cb * rho * g * phase;
+    F(0) += surgeFk * surge * dx;
+    D(0) += surgeDiffraction * surgeFk * surge * dx;
+    F(1) += f[0] * dx;
+    D(1) += h[0] * dx;
+    F(2) += f[1] * dx;
+    D(2) += h[1] * dx;
+    F(3) += f[2] * dx;
+    D(3) += h[2] * dx;
+    F(4) += (-c.x * f[1] + surgeFk * surgeMoment) * dx;
+    D(4) += (-(c.x * h[1] + U / (kI * we) * h[1]) + surgeDiffraction * surgeFk * surgeMoment) * dx;
+    F(5) += c.x * f[0] * dx;
+    D(5) += (c.x * h[0] + U / (kI * we) * h[0]) * dx;
   }
   return X;
 }
 
 ComplexVector6 StripTheory::excitation(const std::vector<SectionRadiation>& sol, double omega, double heading,
                                        double U) const {
+  return excitationParts(sol, omega, heading, U).total();
+}
+
+StripExcitation StripTheory::excitationParts(const std::vector<SectionRadiation>& sol, double omega,
+                                             double heading, double U) const {
   require(std::isfinite(omega) && omega > 0.0,
           "strip theory: wave frequency " + std::to_string(omega) + " rad/s must be > 0");
   const double we = effectiveEncounterFrequency(omega, heading, U);
   if (encounterFrequency(omega, heading, U) >= 0.0) return excitationAt(sol, omega, we, heading, U);
-  return excitationAt(sol, omega, we, heading + kPi, U).conjugate();
+  StripExcitation X = excitationAt(sol, omega, we, heading + kPi, U);
+  X.froudeKrylov = X.froudeKrylov.conjugate();
+  X.diffraction = X.diffraction.conjugate();
+  return X;
 }
 
 ComplexVector6 StripTheory::motionAmplitudes(const std::vector<SectionRadiation>& sol, double omega,
@@ -259,7 +277,7 @@ ComplexVector6 StripTheory::motionAmplitudes(const std::vector<SectionRadiation>
   mc.addedMass = h.addedMass;
   mc.damping = h.damping;
   mc.restoring = restoring_;
-  const ComplexVector6 X = excitationAt(sol, omega, we, reversed ? heading + kPi : heading, U);
+  const ComplexVector6 X = excitationAt(sol, omega, we, reversed ? heading + kPi : heading, U).total();
   const ComplexVector6 xi = solveMotionAmplitudes(we, mc, X);
   return reversed ? ComplexVector6(xi.conjugate()) : xi;
 }
@@ -274,6 +292,12 @@ ComplexVector6 StripTheory::excitation(double omega, double heading, double U) c
   require(std::isfinite(omega) && omega > 0.0,
           "strip theory: wave frequency " + std::to_string(omega) + " rad/s must be > 0");
   return excitation(solveSections(effectiveEncounterFrequency(omega, heading, U)), omega, heading, U);
+}
+
+StripExcitation StripTheory::excitationParts(double omega, double heading, double U) const {
+  require(std::isfinite(omega) && omega > 0.0,
+          "strip theory: wave frequency " + std::to_string(omega) + " rad/s must be > 0");
+  return excitationParts(solveSections(effectiveEncounterFrequency(omega, heading, U)), omega, heading, U);
 }
 
 ComplexVector6 StripTheory::motionAmplitudes(double omega, double heading, double U) const {

@@ -32,6 +32,12 @@
 //   X_j = int (f_j + h_j) dx (j = 2, 3, 4),  X5 = -int [x (f3 + h3) + U/(i w_e) h3] dx + int z dX1,
 //   X6 = int [x (f2 + h2) + U/(i w_e) h2] dx.
 // Phases are relative to the wave crest at the body origin (time factor e^{i w_e t}).
+// excitationParts() returns the two parts apart (excitation() is their sum): Froude-Krylov = the
+// f_k integrals, the undisturbed wave's pressure on the hull, which is what a pressure integration
+// on the wetted surface (hydro/forces/FroudeKrylovForce.h) applies; diffraction = the h_k integrals
+// with their U/(i w_e) terms. The long-wave surge force is split at its factor: X1's unit part
+// i k cos(beta) rho g int int e^{kz} ... dA dx (and its moment int z dX1) is Froude-Krylov, the
+// A11 / (rho V) part (Taylor's added-mass force, a diffraction force) is diffraction.
 //
 // Restoring about the body origin, from the same strips, so that the long-wave limits are exact:
 //   C33 = rho g int B dx, C35 = C53 = -rho g int x B dx, C44 = rho g int B^3/12 dx + rho g V z_B - m g z_G,
@@ -75,6 +81,13 @@ struct StripHydrodynamics {
   Matrix6 damping = Matrix6::Zero();   ///< B(w_e, U), the viscous roll damping included
 };
 
+/// The exciting force per unit wave amplitude in its two parts (header); total() = excitation().
+struct StripExcitation {
+  ComplexVector6 froudeKrylov = ComplexVector6::Zero();
+  ComplexVector6 diffraction = ComplexVector6::Zero();
+  ComplexVector6 total() const { return froudeKrylov + diffraction; }
+};
+
 class StripTheory {
 public:
   /// Floats `hull` (body frame) with `mass` at its free equilibrium (heel held at zero) and cuts it.
@@ -98,6 +111,9 @@ public:
                                double speed) const;
   ComplexVector6 excitation(const std::vector<SectionRadiation>& sections, double omega, double heading,
                             double speed) const;
+  /// The same excitation split into its Froude-Krylov and diffraction parts (header).
+  StripExcitation excitationParts(const std::vector<SectionRadiation>& sections, double omega, double heading,
+                                  double speed) const;
   /// Motion amplitudes xi (m/m, rad/m) from the 2D solutions at this condition's |w_e|.
   ComplexVector6 motionAmplitudes(const std::vector<SectionRadiation>& sections, double omega, double heading,
                                   double speed) const;
@@ -105,6 +121,7 @@ public:
   /// Convenience: the same, solving the sections at the condition's own encounter frequency.
   StripHydrodynamics radiation(double encounterFrequency, double speed) const;
   ComplexVector6 excitation(double omega, double heading, double speed) const;
+  StripExcitation excitationParts(double omega, double heading, double speed) const;
   ComplexVector6 motionAmplitudes(double omega, double heading, double speed) const;
 
   /// Encounter frequency w - k U cos(beta), k = w^2 / g (deep water); heading beta in rad.
@@ -113,8 +130,8 @@ public:
   double effectiveEncounterFrequency(double omega, double heading, double speed) const;
 
 private:
-  ComplexVector6 excitationAt(const std::vector<SectionRadiation>& sections, double omega, double omegaE,
-                              double heading, double speed) const;
+  StripExcitation excitationAt(const std::vector<SectionRadiation>& sections, double omega, double omegaE,
+                               double heading, double speed) const;
 
   StripTheoryOptions options_;
   Pose equilibrium_;

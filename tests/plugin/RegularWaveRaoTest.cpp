@@ -1,0 +1,313 @@
+// Issue 5's consistency test: the RAO measured from small regular-wave runs of the plug-in's
+// time-domain model (Bullet + HullHydrodynamics + Cummins radiation) against the frequency-domain
+// RAO of the same model (solveMotionAmplitudes with strip theory's A(w), B(w)).
+#include "BulletTestWorld.h"
+#include "hydro/core/Constants.h"
+#include "hydro/forces/CumminsRadiation.h"
+#include "hydro/forces/FroudeKrylovForce.h"
+#include "hydro/hull/HullSidecar.h"
+#include "hydro/seakeeping/MotionRao.h"
+#include "hydro/seakeeping/RetardationFunction.h"
+#include "hydro/seakeeping/StateSpaceRadiation.h"
+#include "hydro/seakeeping/WamitOutput.h"
+#include "hydro/seakeeping/strip/StripTheory.h"
+#include "meshes/generators/HullGenerators.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstdio>
+#include <gtest/gtest.h>
+
+using namespace hullwave;
+using seakeeping::StripTheory;
+using Complex = std::complex<double>;
+
+namespace {
+
+constexpr double g = kStandardGravity;
+
+// Journee's (1992) Wigley III (L 3 m, B 0.3 m, T 0.1875 m) with the mass properties of its shipped
+// sidecar (meshes/wigley_3_5k.yaml, the same as StripTheoryTest), on a coarse mesh (40 stations x 8
+// waterlines) so that the runs stay cheap; strip theory with the issue's minimum of 20 strips.
+struct Wigley {
+  TriangleMesh mesh = meshgen::journeeWigley(3, 0.15, 40, 8);
+  MassProperties mass;
+  StripTheory strip;
+  double L = 3.0;
+
+  static MassProperties sidecarMass() {
+    const HullSidecar s = loadSidecar(std::string(HULLWAVE_SOURCE_DIR) + "/meshes/wigley_3_5k.yaml");
+    return MassProperties::fromRadiiOfGyration(s.mass.value(), s.centreOfGravity.value(),
+                                               s.radiiOfGyration.value());
+  }
+  static seakeeping::StripTheoryOptions options() {
+    seakeeping::StripTheoryOptions o;
+    o.stations = 20;
+    return o;
+  }
+  Wigley() : mass(sidecarMass()), strip(mesh, mass, options()) {}
+};
+
+// Strip theory's A(w), B(w) at zero speed on a frequency grid, as the radiation data of a
+// RetardationFunction (WamitOutput.h's container; it is also what the NEMOH readers fill). The
+// viscous roll damping, a constant, is taken out of B44 (it is no wave radiation and would give K a
+// spike at t = 0); the time-domain model gets it as its linear roll damping instead.
+WamitRadiation stripRadiation(const StripTheory& strip) {
+  WamitRadiation r;
+  for (int i = 0; i < 60; ++i) {
+    const double w = 0.5 + 0.5 * i; // 0.5 .. 30 rad/s: B(w) of the 3 m hull has died out at the top
+    const seakeeping::StripHydrodynamics h = strip.radiation(w, 0.0);
+    RadiationAtPeriod c;
+    c.omega = w;
+    c.period = 2.0 * kPi / w;
+    c.addedMass = h.addedMass;
+    c.damping = h.damping;
+    c.damping(3, 3) -= strip.viscousRollDamping();
+    r.periods.push_back(c);
+  }
+  return r;
+}
+
+// The linear restoring of the plug-in's own pressure model about the body origin O (the strip's
+// reference point): central differences of the calm-water pressure force plus the weight under a
+// heave dz and a pitch dtheta about O at the equilibrium, C_ij = -dF_i / dx_j (moment about O).
+Matrix6 meshRestoring(const Wigley& hull) {
+  auto calm = std::make_shared<WaveField>(WaveField::calm());
+  FroudeKrylovForce pressure(hull.mesh, calm);
+  pressure.setWaveArithmetic(Arithmetic::Double);
+  const Pose& eq = hull.strip.equilibrium();
+  const Eigen::Vector3d G = hull.mass.centreOfGravity;
+  auto wrenchAboutOrigin = [&](const Eigen::Vector3d& dx, double dTheta) {
+    RigidBodyState s;
+    s.pose = eq;
+    s.pose.position += dx;
+    s.pose.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(dTheta, Eigen::Vector3d::UnitY())) * eq.rotation;
+    s.centreOfGravity = G;
+    const Wrench p = pressure.compute(s);
+    const Eigen::Vector3d gw = s.pose.toWorld(G), o = s.pose.position;
+    const Eigen::Vector3d weight(0, 0, -hull.mass.mass * g);
+    Vector6d f;
+    f << p.force + weight, p.moment + (gw - o).cross(p.force + weight);
+    return f;
+  };
+  const double dz = 1e-4, dTheta = 1e-4;
+  Matrix6 C = Matrix6::Zero();
+  const Vector6d heave = (wrenchAboutOrigin({0, 0, dz}, 0) - wrenchAboutOrigin({0, 0, -dz}, 0)) / (2 * dz);
+  const Vector6d pitch =
+      (wrenchAboutOrigin({0, 0, 0}, dTheta) - wrenchAboutOrigin({0, 0, 0}, -dTheta)) / (2 * dTheta);
+  for (int i : {2, 4}) {
+    C(i, 2) = -heave(i);
+    C(i, 4) = -pitch(i);
+  }
+  return C;
+}
+
+// Least-squares fit of x(t) = c0 + c1 t + Re(X e^{i w t}) over the samples; returns X.
+Complex fitHarmonic(const std::vector<double>& t, const std::vector<double>& x, double omega) {
+  Eigen::MatrixXd A(t.size(), 4);
+  Eigen::VectorXd b(t.size());
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    A.row(Eigen::Index(i)) << 1.0, t[i] - t.front(), std::cos(omega * t[i]), std::sin(omega * t[i]);
+    b(Eigen::Index(i)) = x[i];
+  }
+  const Eigen::Vector4d c = A.colPivHouseholderQr().solve(b);
+  // a cos + b sin = Re((a - i b) e^{i w t}).
+  return {c(2), -c(3)};
+}
+
+// A soft horizontal mooring at the centre of gravity, as a towing tank restrains a model at zero
+// speed: F_x = -k (x_G - x_G0) - c u_G. Without it the hull drifts off with the waves: the exact
+// wetted-surface pressure integration carries the mean second-order drift force (measured ~0.03 N,
+// the hull 0.3 m down-wave after 40 s), which the linear frequency domain does not have and which
+// shifts the wave phase at the hull. Natural period 15 s (six times the longest wave period),
+// 30 % of critical: it acts on the wave-frequency surge only through k and c, which the frequency-
+// domain solve gets too (mooringMatrices).
+struct SoftMooring final : LoadModel {
+  double stiffness, damping, x0;
+  SoftMooring(double k, double c, double x) : stiffness(k), damping(c), x0(x) {}
+  std::string name() const override { return "mooring"; }
+  Wrench compute(const RigidBodyState& s, double) override {
+    Wrench w;
+    w.force.x() = -stiffness * (s.centreOfGravityWorld().x() - x0) - damping * s.linearVelocity.x();
+    return w;
+  }
+};
+
+struct Mooring {
+  double stiffness, damping;
+};
+
+Mooring softMooring(const Wigley& hull) {
+  const double m = hull.mass.mass, ws = 2.0 * kPi / 15.0;
+  return {m * ws * ws, 2.0 * 0.3 * m * ws};
+}
+
+// The mooring's K (or c) about the body origin O: x_G = xi1 + z_G xi5 and the force at G has the
+// moment z_G F_x about y (MotionRao.h's axes), so K11 = k, K15 = K51 = k z_G, K55 = k z_G^2.
+Matrix6 aboutOrigin(double k, const Eigen::Vector3d& G) {
+  Matrix6 K = Matrix6::Zero();
+  K(0, 0) = k;
+  K(0, 4) = K(4, 0) = k * G.z();
+  K(4, 4) = k * G.z() * G.z();
+  return K;
+}
+
+struct Measured {
+  Complex heave, pitch; // per unit wave amplitude, m/m and rad/m
+};
+
+// The Bullet run: head seas (waves toward -x), wave height H = lambda / 200, the waves ramped in over
+// 3 periods, sub-step T / 40, 30 periods; the fit over the last 10 whole periods.
+Measured runInRegularWaves(const Wigley& hull, const RetardationFunction& k,
+                           std::shared_ptr<const StateSpaceRadiation> memory, double lambda) {
+  const double kw = 2.0 * kPi / lambda, omega = std::sqrt(g * kw), period = 2.0 * kPi / omega;
+  const double amplitude = lambda / 400.0;
+  auto waves = std::make_shared<WaveField>(WaveField::regular(2.0 * amplitude, period, kPi));
+  test::BulletTestWorld w(waves);
+  RadiationCoefficients rc;
+  rc.addedMass =
+      addedMassAboutCentreOfGravity(k.addedMassInfinite(), Eigen::Vector3d::Zero(), hull.mass.centreOfGravity);
+  rc.rollDampingLinear = hull.strip.viscousRollDamping();
+  const Pose& eq = hull.strip.equilibrium();
+  bullet::FloatingHull& fh = w.addHull(hull.mesh, hull.mass, eq, rc);
+  fh.hydrodynamics().addLoad(std::make_shared<CumminsRadiation>(std::move(memory)));
+  const Mooring mooring = softMooring(hull);
+  fh.hydrodynamics().addLoad(std::make_shared<SoftMooring>(mooring.stiffness, mooring.damping,
+                                                           eq.toWorld(hull.mass.centreOfGravity).x()));
+  w.water->setWaveRamp(3.0 * period);
+  const int perPeriod = 40, periods = 30, fitted = 10;
+  const double h = period / perPeriod;
+  const double pitch0 = -std::asin(eq.rotation.toRotationMatrix()(2, 0));
+  std::vector<double> t, z, theta;
+  for (int n = 1; n <= periods * perPeriod; ++n) {
+    w.step(h);
+    if (n <= (periods - fitted) * perPeriod) continue;
+    const RigidBodyState s = w.state();
+    t.push_back(s.time);
+    z.push_back(s.pose.position.z() - eq.position.z());
+    // Pitch positive bow down (a rotation about +y): R(2, 0) = -sin(theta) for a pure pitch.
+    theta.push_back(-std::asin(s.pose.rotation.toRotationMatrix()(2, 0)) - pitch0);
+  }
+  return {fitHarmonic(t, z, omega) / amplitude, fitHarmonic(t, theta, omega) / amplitude};
+}
+
+} // namespace
+
+// Consistency of the time and frequency domains (issue 5), Wigley III at zero speed in head seas.
+// The time-domain model: the plug-in's pressure integration (hydrostatics + Froude-Krylov on the
+// exact instantaneous wetted surface), A_inf in the implicit solve and Cummins' memory force
+// (state-space fit) from the strip theory's own B(w), A_inf by Ogilvie's relation
+// (RetardationFunction::fromRadiation), in Bullet at a sub-step of T / 40. The frequency-domain
+// model of the same physics: solveMotionAmplitudes with strip theory's A(w), B(w), the plug-in's
+// own linear restoring C (meshRestoring: the pressure model integrates the exact mesh, so its C is
+// the one the runs feel; the strip's C, midpoint rule over 20 strips, is 0.2 % above it in C33 and
+// 0.8 % in C55, checked within 2 %), the soft mooring of both, and the Froude-Krylov part of the
+// strip excitation (the pressure model has no diffraction).
+// Asserted: the complex RAO (amplitude and phase) within 10 % of the frequency-domain one in heave
+// and pitch (the issue's tolerance). Measured, time domain / frequency domain - 1 in amplitude and
+// phase difference, at lambda / L = 1.0, 1.25, 1.5, 2.0, 3.0:
+//   heave -2.0 % +0.7 deg, -2.0 % +0.4 deg, -1.9 % +0.2 deg, -1.7 % +0.1 deg, -1.3 % -0.1 deg;
+//   pitch -2.2 % +0.4 deg, -2.1 % +0.2 deg, -2.1 % 0.0 deg,  -1.9 % 0.0 deg,  -1.7 % -0.1 deg.
+// What is left is Bullet's time step: at T / 120 the amplitudes come within 0.3-0.6 % (heave) and
+// 0.7-1.1 % (pitch), at T / 40 within 2.2 % (the error falls about in proportion to the step); the
+// wave height does not matter (H / lambda = 1/1000 gives the same amplitudes to 0.1 %), so the runs
+// are linear.
+// The diffraction the pressure model lacks: the full strip RAO (Froude-Krylov + diffraction) is
+// below the Froude-Krylov-only one by 15.0, 12.7, 11.5, 10.2, 8.6 % in heave and 11.0, 9.9, 9.3,
+// 8.5, 7.4 % in pitch at the same wavelengths, so the plug-in without diffraction is not within
+// 10 % of the full strip RAO in heave below lambda / L = 2.
+TEST(RegularWaveRao, TimeDomainRunsAgreeWithTheFrequencyDomainFroudeKrylovRao) {
+  const Wigley hull;
+  const WamitRadiation radiation = stripRadiation(hull.strip);
+  RetardationSettings rs;
+  rs.timeStep = 0.01;
+  rs.duration = 10.0;
+  const RetardationFunction k = RetardationFunction::fromRadiation(radiation, rs);
+  auto memory = std::make_shared<const StateSpaceRadiation>(StateSpaceRadiation::fit(k));
+  const Matrix6 C = meshRestoring(hull);
+  const Matrix6& Cs = hull.strip.restoring();
+  std::printf("C33 mesh %.4e strip %.4e | C55 mesh %.4e strip %.4e | C35 mesh %.4e strip %.4e\n", C(2, 2),
+              Cs(2, 2), C(4, 4), Cs(4, 4), C(2, 4), Cs(2, 4));
+  EXPECT_NEAR(C(2, 2) / Cs(2, 2), 1.0, 0.02);
+  EXPECT_NEAR(C(4, 4) / Cs(4, 4), 1.0, 0.02);
+  std::printf("A_inf33 %.4e A55 %.4e; state-space order %d\n", k.addedMassInfinite()(2, 2),
+              k.addedMassInfinite()(4, 4), memory->totalOrder());
+  const double slope = 2.0 * kPi / hull.L; // pitch RAO over the wave slope of a unit amplitude at lambda = L
+  for (double lambdaOverL : {1.0, 1.25, 1.5, 2.0, 3.0}) {
+    const double lambda = lambdaOverL * hull.L, omega = std::sqrt(g * 2.0 * kPi / lambda);
+    const auto sections = hull.strip.solveSections(omega);
+    const seakeeping::StripHydrodynamics h = hull.strip.radiation(sections, omega, 0.0);
+    const seakeeping::StripExcitation X = hull.strip.excitationParts(sections, omega, kPi, 0.0);
+    const Mooring mooring = softMooring(hull);
+    const Eigen::Vector3d& G = hull.mass.centreOfGravity;
+    const MotionCoefficients mc{hull.strip.massMatrix(), h.addedMass, h.damping + aboutOrigin(mooring.damping, G),
+                                C + aboutOrigin(mooring.stiffness, G)};
+    const ComplexVector6 fk = solveMotionAmplitudes(omega, mc, X.froudeKrylov);
+    const ComplexVector6 full = hull.strip.motionAmplitudes(sections, omega, kPi, 0.0);
+    const Measured m = runInRegularWaves(hull, k, memory, lambda);
+    std::printf("lambda/L %.2f: heave td %.4f (%+.1f deg) fd-FK %.4f (%+.1f deg) full %.4f | pitch/slope td %.4f "
+                "(%+.1f deg) fd-FK %.4f (%+.1f deg) full %.4f\n",
+                lambdaOverL, std::abs(m.heave), radToDeg(std::arg(m.heave)), std::abs(fk(2)),
+                radToDeg(std::arg(fk(2))), std::abs(full(2)), std::abs(m.pitch) / slope,
+                radToDeg(std::arg(m.pitch)), std::abs(fk(4)) / slope, radToDeg(std::arg(fk(4))),
+                std::abs(full(4)) / slope);
+    EXPECT_LT(std::abs(m.heave - fk(2)), 0.10 * std::abs(fk(2))) << "heave, lambda/L " << lambdaOverL;
+    EXPECT_LT(std::abs(m.pitch - fk(4)), 0.10 * std::abs(fk(4))) << "pitch, lambda/L " << lambdaOverL;
+  }
+}
+
+// The strip excitation's Froude-Krylov part is the force the plug-in's pressure integration puts on
+// the hull held at its equilibrium in the same wave (hydro/forces/FroudeKrylovForce.h, wave height
+// lambda / 1000, the force minus the calm-water one fitted to a harmonic over one period at T / 64).
+// Differences: the strips' midpoint rule (20 strips) against the exact mesh, the linear pressure
+// between the mesh's corners, and the wave's second order on the exact wetted surface (0.1 % at this
+// height). Within 3 % in heave force and pitch moment, 2 deg in phase (measured: below 0.7 % and
+// 0.01 deg). The parts add up to excitation() to round-off, in head seas at rest and in following
+// seas faster than the waves (the reversed-encounter branch).
+TEST(RegularWaveRao, StripFroudeKrylovExcitationIsThePressureModelsForceOnTheHeldHull) {
+  const Wigley hull;
+  const Pose& eq = hull.strip.equilibrium();
+  for (double lambdaOverL : {1.0, 1.5, 3.0}) {
+    const double lambda = lambdaOverL * hull.L, omega = std::sqrt(g * 2.0 * kPi / lambda);
+    const double period = 2.0 * kPi / omega, amplitude = lambda / 2000.0;
+    const seakeeping::StripExcitation X = hull.strip.excitationParts(omega, kPi, 0.0);
+    auto waves = std::make_shared<WaveField>(WaveField::regular(2.0 * amplitude, period, kPi));
+    FroudeKrylovForce pressure(hull.mesh, waves), still(hull.mesh, std::make_shared<WaveField>(WaveField::calm()));
+    pressure.setWaveArithmetic(Arithmetic::Double);
+    RigidBodyState s;
+    s.pose = eq;
+    s.centreOfGravity = hull.mass.centreOfGravity;
+    const Wrench calm = still.compute(s);
+    const Eigen::Vector3d arm = eq.toWorld(hull.mass.centreOfGravity) - eq.position; // G - O
+    std::vector<double> t, heave, pitch;
+    for (int n = 0; n < 64; ++n) {
+      s.time = n * period / 64;
+      const Wrench w = pressure.compute(s);
+      const Eigen::Vector3d f = w.force - calm.force;
+      const Eigen::Vector3d mO = w.moment - calm.moment + arm.cross(f); // about O
+      t.push_back(s.time);
+      heave.push_back(f.z());
+      pitch.push_back(mO.y());
+    }
+    const Complex f3 = fitHarmonic(t, heave, omega) / amplitude, f5 = fitHarmonic(t, pitch, omega) / amplitude;
+    std::printf("lambda/L %.2f: F3 mesh %.5e (%+.2f deg) strip %.5e (%+.2f deg) | F5 mesh %.5e (%+.2f deg) strip "
+                "%.5e (%+.2f deg)\n",
+                lambdaOverL, std::abs(f3), radToDeg(std::arg(f3)), std::abs(X.froudeKrylov(2)),
+                radToDeg(std::arg(X.froudeKrylov(2))), std::abs(f5), radToDeg(std::arg(f5)),
+                std::abs(X.froudeKrylov(4)), radToDeg(std::arg(X.froudeKrylov(4))));
+    EXPECT_NEAR(std::abs(f3) / std::abs(X.froudeKrylov(2)), 1.0, 0.03) << lambdaOverL;
+    EXPECT_NEAR(std::abs(f5) / std::abs(X.froudeKrylov(4)), 1.0, 0.03) << lambdaOverL;
+    EXPECT_NEAR(std::arg(f3 / X.froudeKrylov(2)), 0.0, degToRad(2.0)) << lambdaOverL;
+    EXPECT_NEAR(std::arg(f5 / X.froudeKrylov(4)), 0.0, degToRad(2.0)) << lambdaOverL;
+  }
+  const double U = 0.3 * std::sqrt(g * hull.L);
+  for (double heading : {kPi, 0.75 * kPi, 0.0}) {
+    for (double speed : {0.0, U}) {
+      const double omega = std::sqrt(g * 2.0 * kPi / (0.5 * hull.L)); // w_e < 0 in following seas at U
+      const ComplexVector6 total = hull.strip.excitation(omega, heading, speed);
+      const seakeeping::StripExcitation parts = hull.strip.excitationParts(omega, heading, speed);
+      EXPECT_LT((parts.total() - total).norm(), 1e-12 * total.norm()) << heading << " " << speed;
+      EXPECT_GT(parts.diffraction.norm(), 0.0);
+    }
+  }
+}
