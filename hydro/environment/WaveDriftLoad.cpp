@@ -11,19 +11,24 @@ namespace hullwave {
 
 WaveDriftLoad::WaveDriftLoad(WaveDriftCoefficients coefficients, std::shared_ptr<const WaveField> waves,
                              WaveDriftSettings settings)
+    : WaveDriftLoad(std::make_shared<ComputedDriftCoefficients>(std::move(coefficients)), std::move(waves),
+                    settings) {}
+
+WaveDriftLoad::WaveDriftLoad(std::shared_ptr<const DriftCoefficientSource> coefficients,
+                             std::shared_ptr<const WaveField> waves, WaveDriftSettings settings)
     : coefficients_(std::move(coefficients)), waves_(std::move(waves)), settings_(settings) {
+  require(coefficients_ != nullptr, "wave drift: no drift coefficients");
   require(waves_ != nullptr, "wave drift: no wave field");
   require(std::isfinite(settings_.ramp) && settings_.ramp >= 0.0,
           "wave drift: ramp " + std::to_string(settings_.ramp) + " s must be >= 0");
-  for (const auto& c : waves_->components()) reflection_.push_back(coefficients_.reflection(c.waveNumber));
+  for (const auto& c : waves_->components()) perComponent_.push_back(coefficients_->atWaveNumber(c.waveNumber));
 }
 
 Eigen::Vector3d WaveDriftLoad::meanLoad(double heading) const {
   Eigen::Vector3d f = Eigen::Vector3d::Zero();
   const auto& comps = waves_->components();
   for (std::size_t i = 0; i < comps.size(); ++i)
-    f += reflection_[i] * comps[i].amplitude * comps[i].amplitude *
-         coefficients_.shortWaveTabulated(comps[i].direction - heading);
+    f += comps[i].amplitude * comps[i].amplitude * perComponent_[i](comps[i].direction - heading);
   return f;
 }
 
@@ -33,7 +38,7 @@ Eigen::Vector3d WaveDriftLoad::headingAxesLoad(double heading, double x, double 
   std::complex<double> positive[3] = {}, negative[3] = {};
   for (std::size_t i = 0; i < comps.size(); ++i) {
     const auto& c = comps[i];
-    const Eigen::Vector3d D = reflection_[i] * coefficients_.shortWaveTabulated(c.direction - heading);
+    const Eigen::Vector3d D = perComponent_[i](c.direction - heading);
     const double phi =
         c.waveNumber * (x * std::cos(c.direction) + y * std::sin(c.direction)) - c.omega * time + c.phase;
     const std::complex<double> e(std::cos(phi), std::sin(phi));

@@ -1,6 +1,7 @@
 #pragma once
-// Mean and slowly varying wave drift as a LoadModel "drift" (seed 002 eq. 7's F_sv), from the
-// drift coefficients D(k, beta) of WaveDriftCoefficients.h and the components of the same sea the
+// Mean and slowly varying wave drift as a LoadModel "drift" (seed 002 eq. 7's F_sv), from drift
+// coefficients D(k, beta) (DriftCoefficientSource.h: the hull's own, WaveDriftCoefficients.h, or
+// an imported table, ImportedDriftCoefficients.h) and the components of the same sea the
 // hull floats in (WaveField), so that first-order and second-order loads come from one realisation.
 //
 // Mean drift (Faltinsen 1990 eq. 5.46 in discrete form): F = sum_i D(k_i, beta_i) a_i^2.
@@ -16,7 +17,7 @@
 // are kept apart so that the sign of the mean is right; their cross terms are dropped (an
 // approximation of the same order as Newman's). beta_i = th_i - psi, psi the ship's heading.
 // The loads are scaled by r(t)^2 of the wave ramp (FroudeKrylovForce.h) when a ramp is set.
-#include "hydro/environment/WaveDriftCoefficients.h"
+#include "hydro/environment/DriftCoefficientSource.h"
 #include "hydro/forces/LoadModel.h"
 #include "hydro/waves/WaveField.h"
 
@@ -36,6 +37,9 @@ public:
   /// Throws Error for a null wave field or a negative or non-finite ramp.
   WaveDriftLoad(WaveDriftCoefficients coefficients, std::shared_ptr<const WaveField> waves,
                 WaveDriftSettings settings = {});
+  /// The same from any source of coefficients (also throws for a null source).
+  WaveDriftLoad(std::shared_ptr<const DriftCoefficientSource> coefficients, std::shared_ptr<const WaveField> waves,
+                WaveDriftSettings settings = {});
 
   std::string name() const override { return "drift"; }
   Wrench compute(const RigidBodyState& state, double timeStep) override;
@@ -44,13 +48,13 @@ public:
   Eigen::Vector3d headingAxesLoad(double heading, double x, double y, double time) const;
   /// The mean drift sum_i D_i a_i^2 at heading psi (heading axes).
   Eigen::Vector3d meanLoad(double heading) const;
-  const WaveDriftCoefficients& coefficients() const { return coefficients_; }
+  const DriftCoefficientSource& coefficients() const { return *coefficients_; }
 
 private:
-  WaveDriftCoefficients coefficients_;
+  std::shared_ptr<const DriftCoefficientSource> coefficients_;
   std::shared_ptr<const WaveField> waves_;
   WaveDriftSettings settings_;
-  std::vector<double> reflection_; // R^2(k_i T) per component
+  std::vector<std::function<Eigen::Vector3d(double)>> perComponent_; // beta -> D(k_i, beta)
 };
 
 } // namespace hullwave

@@ -15,55 +15,11 @@
 namespace hullwave {
 namespace {
 
-// One numeric line of a WAMIT file: its numbers and where it came from (for error messages).
-struct NumericLine {
-  std::vector<double> numbers;
-  std::size_t lineNumber = 0;
-};
-
-std::string where(const std::filesystem::path& file, std::size_t line) {
-  return file.string() + ":" + std::to_string(line) + ": ";
-}
-
-// Reads every non-blank line as whitespace-separated finite numbers (Fortran 'D' exponents accepted).
-std::vector<NumericLine> readNumericLines(const std::filesystem::path& file, const char* what) {
-  std::ifstream in(file);
-  require(in.good(), file.string() + ": cannot open " + what + " file");
-  std::vector<NumericLine> lines;
-  std::string text;
-  std::size_t lineNumber = 0;
-  while (std::getline(in, text)) {
-    ++lineNumber;
-    std::istringstream tokens(text);
-    std::string token;
-    NumericLine line{{}, lineNumber};
-    while (tokens >> token) {
-      for (char& c : token)
-        if (c == 'D' || c == 'd') c = 'E';
-      char* end = nullptr;
-      errno = 0;
-      const double value = std::strtod(token.c_str(), &end);
-      require(end && *end == '\0' && errno == 0 && std::isfinite(value),
-              where(file, lineNumber) + "'" + token + "' is not a finite number");
-      line.numbers.push_back(value);
-    }
-    if (!line.numbers.empty()) lines.push_back(std::move(line));
-  }
-  require(!lines.empty(), file.string() + ": no data in " + what + " file");
-  return lines;
-}
-
-void requireColumns(const std::filesystem::path& file, const NumericLine& line, std::size_t expected,
-                    const char* layout) {
-  require(line.numbers.size() == expected, where(file, line.lineNumber) + "expected " + std::to_string(expected) +
-                                               " numbers (" + layout + "), found " +
-                                               std::to_string(line.numbers.size()));
-}
-
 // Mode index 1..6 as zero-based index.
-int modeIndex(const std::filesystem::path& file, const NumericLine& line, double value) {
-  require(value == std::floor(value) && value >= 1 && value <= 6,
-          where(file, line.lineNumber) + "mode index " + std::to_string(value) + " is not an integer in 1..6");
+int modeIndex(const std::filesystem::path& file, const WamitNumericLine& line, double value) {
+  require(value == std::floor(value) && value >= 1 && value <= 6, wamitLineLocation(file, line.lineNumber) +
+                                                                      "mode index " + std::to_string(value) +
+                                                                      " is not an integer in 1..6");
   return static_cast<int>(value) - 1;
 }
 
@@ -80,7 +36,7 @@ int hydrostaticLengthExponent(int i, int j) {
 // Shared by .3 and .4: PER BETA I |Z| phase Re Im; scale(i) turns Zbar into the dimensional value.
 template <class Scale>
 WamitWaveTable readWaveTable(const std::filesystem::path& file, const char* what, Scale scale) {
-  const auto lines = readNumericLines(file, what);
+  const auto lines = readWamitNumericLines(file, what);
   WamitWaveTable table;
   std::map<std::pair<std::size_t, std::size_t>, ComplexVector6> values;
   auto indexOf = [](std::vector<double>& list, double v) {
@@ -90,10 +46,10 @@ WamitWaveTable readWaveTable(const std::filesystem::path& file, const char* what
     return list.size() - 1;
   };
   for (const auto& line : lines) {
-    requireColumns(file, line, 7, "PER BETA I |Z| phase Re Im");
+    requireWamitColumns(file, line, 7, "PER BETA I |Z| phase Re Im");
     const double period = line.numbers[0];
     if (period == -1.0 || period == 0.0) continue; // section 3.9 limits: no frequency to solve at
-    require(period > 0, where(file, line.lineNumber) + "period " + std::to_string(period) +
+    require(period > 0, wamitLineLocation(file, line.lineNumber) + "period " + std::to_string(period) +
                             " s is neither positive nor one of the limits -1 and 0");
     const int i = modeIndex(file, line, line.numbers[2]);
     const std::size_t p = indexOf(table.periods, period);
@@ -108,6 +64,44 @@ WamitWaveTable readWaveTable(const std::filesystem::path& file, const char* what
 }
 
 } // namespace
+
+std::string wamitLineLocation(const std::filesystem::path& file, std::size_t line) {
+  return file.string() + ":" + std::to_string(line) + ": ";
+}
+
+std::vector<WamitNumericLine> readWamitNumericLines(const std::filesystem::path& file, const char* what) {
+  std::ifstream in(file);
+  require(in.good(), file.string() + ": cannot open " + what + " file");
+  std::vector<WamitNumericLine> lines;
+  std::string text;
+  std::size_t lineNumber = 0;
+  while (std::getline(in, text)) {
+    ++lineNumber;
+    std::istringstream tokens(text);
+    std::string token;
+    WamitNumericLine line{{}, lineNumber};
+    while (tokens >> token) {
+      for (char& c : token)
+        if (c == 'D' || c == 'd') c = 'E';
+      char* end = nullptr;
+      errno = 0;
+      const double value = std::strtod(token.c_str(), &end);
+      require(end && *end == '\0' && errno == 0 && std::isfinite(value),
+              wamitLineLocation(file, lineNumber) + "'" + token + "' is not a finite number");
+      line.numbers.push_back(value);
+    }
+    if (!line.numbers.empty()) lines.push_back(std::move(line));
+  }
+  require(!lines.empty(), file.string() + ": no data in " + what + " file");
+  return lines;
+}
+
+void requireWamitColumns(const std::filesystem::path& file, const WamitNumericLine& line, std::size_t expected,
+                         const char* layout) {
+  require(line.numbers.size() == expected, wamitLineLocation(file, line.lineNumber) + "expected " +
+                                               std::to_string(expected) + " numbers (" + layout + "), found " +
+                                               std::to_string(line.numbers.size()));
+}
 
 int wamitRadiationLengthExponent(int i, int j) {
   const int rotations = (i >= 3 ? 1 : 0) + (j >= 3 ? 1 : 0);
@@ -135,17 +129,17 @@ std::size_t WamitWaveTable::headingIndex(double heading) const {
 }
 
 WamitRadiation readWamitRadiation(const std::filesystem::path& file, const WamitScaling& s) {
-  const auto lines = readNumericLines(file, "WAMIT .1 (added mass and damping)");
+  const auto lines = readWamitNumericLines(file, "WAMIT .1 (added mass and damping)");
   WamitRadiation result;
   for (const auto& line : lines) {
-    require(!line.numbers.empty(), where(file, line.lineNumber) + "empty line");
+    require(!line.numbers.empty(), wamitLineLocation(file, line.lineNumber) + "empty line");
     const double period = line.numbers[0];
     const bool limit = period == -1.0 || period == 0.0; // section 3.9: no damping column
     if (limit)
-      requireColumns(file, line, 4, "PER I J Abar, at PER = -1 or 0");
+      requireWamitColumns(file, line, 4, "PER I J Abar, at PER = -1 or 0");
     else {
-      requireColumns(file, line, 5, "PER I J Abar Bbar");
-      require(period > 0, where(file, line.lineNumber) + "period " + std::to_string(period) +
+      requireWamitColumns(file, line, 5, "PER I J Abar Bbar");
+      require(period > 0, wamitLineLocation(file, line.lineNumber) + "period " + std::to_string(period) +
                               " s is neither positive nor one of the limits -1 (zero frequency) and 0 "
                               "(infinite frequency)");
     }
@@ -183,10 +177,10 @@ WamitWaveTable readWamitMotions(const std::filesystem::path& file, const WamitSc
 }
 
 Matrix6 readWamitHydrostatics(const std::filesystem::path& file, const WamitScaling& s) {
-  const auto lines = readNumericLines(file, "WAMIT .hst (hydrostatics)");
+  const auto lines = readWamitNumericLines(file, "WAMIT .hst (hydrostatics)");
   Matrix6 c = Matrix6::Zero();
   for (const auto& line : lines) {
-    requireColumns(file, line, 3, "I J Cbar");
+    requireWamitColumns(file, line, 3, "I J Cbar");
     const int i = modeIndex(file, line, line.numbers[0]);
     const int j = modeIndex(file, line, line.numbers[1]);
     // Section 3.1: C_ij = rho g L^k Cbar_ij.

@@ -26,6 +26,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace hullwave {
@@ -75,5 +76,21 @@ Matrix6 readWamitHydrostatics(const std::filesystem::path& file, const WamitScal
 
 /// The exponent k of L in WAMIT's scaling of A_ij, B_ij (3, 4 or 5; zero-based i, j).
 int wamitRadiationLengthExponent(int i, int j);
+
+// The line reader the readers share (also used by WamitMeanDrift.cpp).
+/// One non-blank line of a WAMIT numeric file: its numbers and its line number (1-based).
+struct WamitNumericLine {
+  std::vector<double> numbers;
+  std::size_t lineNumber = 0;
+};
+/// Every non-blank line as whitespace-separated finite numbers (Fortran 'D' exponents accepted).
+/// Throws Error "<file>: cannot open <what> file", "<file>:<line>: '<token>' is not a finite
+/// number" or "<file>: no data in <what> file".
+std::vector<WamitNumericLine> readWamitNumericLines(const std::filesystem::path& file, const char* what);
+/// "<file>:<line>: ", the prefix of the readers' error messages.
+std::string wamitLineLocation(const std::filesystem::path& file, std::size_t line);
+/// Throws Error naming the file and line unless the line has `expected` numbers (`layout` names them).
+void requireWamitColumns(const std::filesystem::path& file, const WamitNumericLine& line, std::size_t expected,
+                         const char* layout);
 
 } // namespace hullwave
