@@ -30,14 +30,15 @@ std::string degrees(double rad) {
 
 ImportedDriftCoefficients::ImportedDriftCoefficients(std::vector<double> frequencies, std::vector<double> headings,
                                                      const std::vector<Eigen::Vector3d>& values,
-                                                     const Eigen::Vector2d& centreOfGravity, double gravity)
-    : gravity_(gravity) {
+                                                     const ImportedDriftOptions& options)
+    : gravity_(options.gravity), depth_(options.depth) {
   const std::size_t F = frequencies.size(), H = headings.size();
   require(F > 0 && H > 0, "imported wave drift: the table has no frequencies or no headings");
   require(values.size() == F * H, "imported wave drift: " + std::to_string(values.size()) + " values for " +
                                       std::to_string(F) + " frequencies x " + std::to_string(H) + " headings");
-  require(std::isfinite(gravity) && gravity > 0.0, "imported wave drift: gravity must be positive");
-  require(centreOfGravity.allFinite(), "imported wave drift: the centre of gravity is not finite");
+  require(std::isfinite(gravity_) && gravity_ > 0.0, "imported wave drift: gravity must be positive");
+  require(depth_ > 0.0, "imported wave drift: depth " + std::to_string(depth_) + " m must be positive");
+  require(options.centreOfGravity.allFinite(), "imported wave drift: the centre of gravity is not finite");
   for (double w : frequencies)
     require(std::isfinite(w) && w > 0.0,
             "imported wave drift: frequency " + std::to_string(w) + " rad/s must be positive and finite");
@@ -90,7 +91,7 @@ ImportedDriftCoefficients::ImportedDriftCoefficients(std::vector<double> frequen
   frequencies_.resize(F);
   headings_.resize(columns.size());
   values_.resize(F * columns.size());
-  const Eigen::Vector2d& r = centreOfGravity;
+  const Eigen::Vector2d& r = options.centreOfGravity;
   for (std::size_t j = 0; j < F; ++j) {
     frequencies_[j] = frequencies[byFrequency[j]];
     for (std::size_t c = 0; c < columns.size(); ++c) {
@@ -104,8 +105,7 @@ ImportedDriftCoefficients::ImportedDriftCoefficients(std::vector<double> frequen
 }
 
 ImportedDriftCoefficients ImportedDriftCoefficients::fromWamit(const WamitMeanDrift& drift,
-                                                               const Eigen::Vector2d& centreOfGravity,
-                                                               double gravity) {
+                                                               const ImportedDriftOptions& options) {
   const char* names[3] = {"1 (surge force)", "2 (sway force)", "6 (yaw moment)"};
   const int modes[3] = {0, 1, 5};
   for (int m = 0; m < 3; ++m)
@@ -117,7 +117,7 @@ ImportedDriftCoefficients ImportedDriftCoefficients::fromWamit(const WamitMeanDr
   std::vector<Eigen::Vector3d> values;
   values.reserve(drift.values.size());
   for (const auto& v : drift.values) values.emplace_back(v[0], v[1], v[5]);
-  return ImportedDriftCoefficients(std::move(omega), std::move(beta), values, centreOfGravity, gravity);
+  return ImportedDriftCoefficients(std::move(omega), std::move(beta), values, options);
 }
 
 ImportedDriftCoefficients::FrequencyBracket ImportedDriftCoefficients::bracket(double omega) const {
@@ -160,13 +160,14 @@ Eigen::Vector3d ImportedDriftCoefficients::atFrequency(double omega, double beta
 Eigen::Vector3d ImportedDriftCoefficients::at(double waveNumber, double beta) const {
   require(std::isfinite(waveNumber) && waveNumber >= 0.0,
           "imported wave drift: wave number must be finite and >= 0");
-  return atFrequency(std::sqrt(gravity_ * waveNumber), beta);
+  if (waveNumber == 0.0) return Eigen::Vector3d::Zero();
+  return atFrequency(dispersionFrequency(waveNumber, depth_, gravity_), beta);
 }
 
 std::function<Eigen::Vector3d(double)> ImportedDriftCoefficients::atWaveNumber(double waveNumber) const {
   require(std::isfinite(waveNumber) && waveNumber >= 0.0,
           "imported wave drift: wave number must be finite and >= 0");
-  const FrequencyBracket f = bracket(std::sqrt(gravity_ * waveNumber));
+  const FrequencyBracket f = bracket(waveNumber == 0.0 ? 0.0 : dispersionFrequency(waveNumber, depth_, gravity_));
   return [this, f](double beta) { return interpolate(f, beta); };
 }
 

@@ -15,42 +15,47 @@
 // only, is refused: interpolating across such a gap would invent the drift of the missing side).
 //
 // Interpolation: linear in heading (periodic over 360 deg) and linear in wave frequency w. The
-// query's wave number k becomes w = sqrt(g k) (deep water, as WaveDriftCoefficients; a
-// finite-depth WAMIT run is read as if deep). Below the lowest tabulated frequency D = 0: the
-// drift vanishes as k -> 0 (long waves pass the hull unreflected, Maruo 1960), and the table
-// gives no basis for a value in between; WAMIT runs normally start at periods where D is already
-// small. Above the highest frequency D is held at the last row: the drift tends to a finite
-// short-wave limit (total reflection, Faltinsen 1990 eq. 5.47), so the last computed value is the
-// best estimate, where a linear extrapolation could change sign.
+// query's wave number k becomes w by the dispersion relation w^2 = g k tanh(k h) at the depth of
+// the options (deep water by default; give the sea's depth so that the frequency is the one the
+// wave field has). The coefficients are those of the depth of the WAMIT run. Below the lowest tabulated frequency
+// D = 0: the drift vanishes as k -> 0 (long waves pass the hull unreflected, Maruo 1960), and the table gives no
+// basis for a value in between; WAMIT runs normally start at periods where D is already small. Above the highest
+// frequency D is held at the last row: the drift tends to a finite short-wave limit (total reflection, Faltinsen
+// 1990 eq. 5.47), so the last computed value is the best estimate, where a linear extrapolation could change sign.
 //
 // Moments: WAMIT's yaw moment is about its body origin O; D's is about the centre of gravity G.
 // With r = G - O (horizontal, in the body axes), N_G = N_O - (r_x Y - r_y X). Mirroring is done
 // about O (WAMIT requires O on the planes of symmetry), then the moment is moved to G.
+#include "hydro/core/Constants.h"
 #include "hydro/environment/DriftCoefficientSource.h"
 #include "hydro/seakeeping/WamitMeanDrift.h"
+#include "hydro/waves/Dispersion.h"
 
 #include <Eigen/Core>
 #include <vector>
 
 namespace hullwave {
 
+struct ImportedDriftOptions {
+  Eigen::Vector2d centreOfGravity = Eigen::Vector2d::Zero(); ///< G - O horizontally, m (body axes)
+  double gravity = kStandardGravity;                         ///< m/s^2, for w(k)
+  double depth = kDeepWater;                                 ///< m, for w(k)
+};
+
 class ImportedDriftCoefficients : public DriftCoefficientSource {
 public:
   /// `frequencies` w_j > 0 (rad/s, distinct, any order), `headings` beta_h (rad, any values,
   /// distinct after reduction to [0, 2 pi)), `values[j * headings.size() + h]` = (X, Y, N_O) per
-  /// a^2 with N_O about O; `centreOfGravity` = G - O horizontally (m); gravity g > 0 for w(k).
-  /// Throws Error naming the field for sizes that do not match, non-finite values, non-positive
-  /// or repeated frequencies, or a heading gap over 90 deg after mirroring.
+  /// a^2 with N_O about O. Throws Error naming the field for sizes that do not match, non-finite
+  /// values, non-positive or repeated frequencies, a heading gap over 90 deg after mirroring, or
+  /// bad options (g <= 0, depth <= 0).
   ImportedDriftCoefficients(std::vector<double> frequencies, std::vector<double> headings,
-                            const std::vector<Eigen::Vector3d>& values,
-                            const Eigen::Vector2d& centreOfGravity = Eigen::Vector2d::Zero(),
-                            double gravity = 9.80665);
+                            const std::vector<Eigen::Vector3d>& values, const ImportedDriftOptions& options = {});
 
   /// From WAMIT's mean drift (modes 1, 2, 6; w = 2 pi / PER, beta = BETA in radians). Warns when
   /// one of the three modes is absent from the file (it is then zero).
   static ImportedDriftCoefficients fromWamit(const WamitMeanDrift& drift,
-                                             const Eigen::Vector2d& centreOfGravity = Eigen::Vector2d::Zero(),
-                                             double gravity = 9.80665);
+                                             const ImportedDriftOptions& options = {});
 
   Eigen::Vector3d at(double waveNumber, double beta) const override;
   std::function<Eigen::Vector3d(double)> atWaveNumber(double waveNumber) const override;
@@ -73,7 +78,7 @@ private:
 
   std::vector<double> frequencies_, headings_;
   std::vector<Eigen::Vector3d> values_; // about G
-  double gravity_;
+  double gravity_, depth_;
   bool mirrored_ = false;
 };
 
