@@ -4,6 +4,7 @@
 #include "BulletTestWorld.h"
 #include "hydro/core/Constants.h"
 #include "hydro/forces/CumminsRadiation.h"
+#include "hydro/forces/DiffractionForce.h"
 #include "hydro/forces/FroudeKrylovForce.h"
 #include "hydro/hull/HullSidecar.h"
 #include "hydro/seakeeping/MotionRao.h"
@@ -12,6 +13,7 @@
 #include "hydro/seakeeping/WamitOutput.h"
 #include "hydro/seakeeping/strip/StripTheory.h"
 #include "meshes/generators/HullGenerators.h"
+#include "tests/support/TestHelpers.h"
 
 #include <Eigen/Dense>
 #include <cmath>
@@ -157,9 +159,10 @@ struct Measured {
 };
 
 // The Bullet run: head seas (waves toward -x), wave height H = lambda / 200, the waves ramped in over
-// 3 periods, sub-step T / 40, 30 periods; the fit over the last 10 whole periods.
+// 3 periods, sub-step T / 40, 30 periods; the fit over the last 10 whole periods. `diffraction`
+// adds the strip theory's diffraction force (DiffractionForce.h, ramped in alike).
 Measured runInRegularWaves(const Wigley& hull, const RetardationFunction& k,
-                           std::shared_ptr<const StateSpaceRadiation> memory, double lambda) {
+                           std::shared_ptr<const StateSpaceRadiation> memory, double lambda, bool diffraction) {
   const double kw = 2.0 * kPi / lambda, omega = std::sqrt(g * kw), period = 2.0 * kPi / omega;
   const double amplitude = lambda / 400.0;
   auto waves = std::make_shared<WaveField>(WaveField::regular(2.0 * amplitude, period, kPi));
@@ -175,6 +178,12 @@ Measured runInRegularWaves(const Wigley& hull, const RetardationFunction& k,
   fh.hydrodynamics().addLoad(std::make_shared<SoftMooring>(mooring.stiffness, mooring.damping,
                                                            eq.toWorld(hull.mass.centreOfGravity).x()));
   w.water->setWaveRamp(3.0 * period);
+  if (diffraction) {
+    // The hull's bow along +x: each component's heading relative to the bow is its direction.
+    auto d = std::make_shared<DiffractionForce>(waves, stripDiffractionTransfer(hull.strip, *waves, 0.0));
+    d->setRamp(3.0 * period);
+    fh.hydrodynamics().addLoad(d);
+  }
   const int perPeriod = 40, periods = 30, fitted = 10;
   const double h = period / perPeriod;
   const double pitch0 = -std::asin(eq.rotation.toRotationMatrix()(2, 0));
@@ -189,6 +198,65 @@ Measured runInRegularWaves(const Wigley& hull, const RetardationFunction& k,
     theta.push_back(-std::asin(s.pose.rotation.toRotationMatrix()(2, 0)) - pitch0);
   }
   return {fitHarmonic(t, z, omega) / amplitude, fitHarmonic(t, theta, omega) / amplitude};
+}
+
+} // namespace
+
+namespace {
+
+// The runs and the frequency-domain solutions at lambda / L = 1.0, 1.25, 1.5, 2.0, 3.0; `diffraction`
+// adds the diffraction force to the runs and the diffraction part to the frequency-domain excitation.
+void compareWithTheFrequencyDomain(bool diffraction) {
+  const Wigley hull;
+  const WamitRadiation radiation = stripRadiation(hull.strip);
+  RetardationSettings rs;
+  rs.timeStep = 0.01;
+  rs.duration = 10.0;
+  const RetardationFunction k = RetardationFunction::fromRadiation(radiation, rs);
+  auto memory = std::make_shared<const StateSpaceRadiation>(StateSpaceRadiation::fit(k));
+  const Matrix6 C = meshRestoring(hull);
+  const Matrix6& Cs = hull.strip.restoring();
+  std::printf("C33 mesh %.4e strip %.4e | C55 mesh %.4e strip %.4e | C35 mesh %.4e strip %.4e\n", C(2, 2),
+              Cs(2, 2), C(4, 4), Cs(4, 4), C(2, 4), Cs(2, 4));
+  EXPECT_NEAR(C(2, 2) / Cs(2, 2), 1.0, 0.02);
+  EXPECT_NEAR(C(4, 4) / Cs(4, 4), 1.0, 0.02);
+  std::printf("A_inf33 %.4e A55 %.4e; state-space order %d\n", k.addedMassInfinite()(2, 2),
+              k.addedMassInfinite()(4, 4), memory->totalOrder());
+  const double slope = 2.0 * kPi / hull.L; // pitch RAO over the wave slope of a unit amplitude at lambda = L
+  for (double lambdaOverL : {1.0, 1.25, 1.5, 2.0, 3.0}) {
+    const double lambda = lambdaOverL * hull.L, omega = std::sqrt(g * 2.0 * kPi / lambda);
+    const auto sections = hull.strip.solveSections(omega);
+    const seakeeping::StripHydrodynamics h = hull.strip.radiation(sections, omega, 0.0);
+    const seakeeping::StripExcitation X = hull.strip.excitationParts(sections, omega, kPi, 0.0);
+    const Mooring mooring = softMooring(hull);
+    const Eigen::Vector3d& G = hull.mass.centreOfGravity;
+    const MotionCoefficients mc{hull.strip.massMatrix(), h.addedMass, h.damping + aboutOrigin(mooring.damping, G),
+                                C + aboutOrigin(mooring.stiffness, G)};
+    // The Cummins model's own A(w), B(w) (the state-space fit's closed-form transforms) against the
+    // strip's: within 3 % of B_ii and of A_inf,ii (the fit's tolerance and the 0.5 rad/s grid; as in
+    // CumminsTest). Measured: B33, B55 within 0.6 %, A33, A55 within 0.9 % of A(w); K(10 s) is
+    // 6e-4 of K(0), so the 10 s memory holds it.
+    const Matrix6 Bss = memory->damping(omega), Ass = memory->addedMass(omega);
+    for (int i : {2, 4}) {
+      EXPECT_NEAR(Bss(i, i), h.damping(i, i), 0.03 * h.damping(i, i)) << "B, dof " << i + 1;
+      EXPECT_NEAR(Ass(i, i), h.addedMass(i, i), 0.03 * k.addedMassInfinite()(i, i)) << "A, dof " << i + 1;
+    }
+    const ComplexVector6 fk = solveMotionAmplitudes(omega, mc, diffraction ? X.total() : X.froudeKrylov);
+    const ComplexVector6 full = hull.strip.motionAmplitudes(sections, omega, kPi, 0.0);
+    const Measured m = runInRegularWaves(hull, k, memory, lambda, diffraction);
+    std::printf("%s lambda/L %.2f: heave td %.4f (%+.1f deg) fd %.4f (%+.1f deg) strip %.4f | pitch/slope td %.4f "
+                "(%+.1f deg) fd %.4f (%+.1f deg) strip %.4f\n",
+                diffraction ? "FK+D" : "FK", lambdaOverL, std::abs(m.heave), radToDeg(std::arg(m.heave)),
+                std::abs(fk(2)), radToDeg(std::arg(fk(2))), std::abs(full(2)), std::abs(m.pitch) / slope,
+                radToDeg(std::arg(m.pitch)), std::abs(fk(4)) / slope, radToDeg(std::arg(fk(4))),
+                std::abs(full(4)) / slope);
+    EXPECT_LT(std::abs(m.heave - fk(2)), 0.10 * std::abs(fk(2))) << "heave, lambda/L " << lambdaOverL;
+    EXPECT_LT(std::abs(m.pitch - fk(4)), 0.10 * std::abs(fk(4))) << "pitch, lambda/L " << lambdaOverL;
+    if (diffraction) {
+      EXPECT_NEAR(std::abs(m.heave) / std::abs(full(2)), 1.0, 0.10) << "heave, lambda/L " << lambdaOverL;
+      EXPECT_NEAR(std::abs(m.pitch) / std::abs(full(4)), 1.0, 0.10) << "pitch, lambda/L " << lambdaOverL;
+    }
+  }
 }
 
 } // namespace
@@ -217,43 +285,7 @@ Measured runInRegularWaves(const Wigley& hull, const RetardationFunction& k,
 // 8.5, 7.4 % in pitch at the same wavelengths, so the plug-in without diffraction is not within
 // 10 % of the full strip RAO in heave below lambda / L = 2.
 TEST(RegularWaveRao, TimeDomainRunsAgreeWithTheFrequencyDomainFroudeKrylovRao) {
-  const Wigley hull;
-  const WamitRadiation radiation = stripRadiation(hull.strip);
-  RetardationSettings rs;
-  rs.timeStep = 0.01;
-  rs.duration = 10.0;
-  const RetardationFunction k = RetardationFunction::fromRadiation(radiation, rs);
-  auto memory = std::make_shared<const StateSpaceRadiation>(StateSpaceRadiation::fit(k));
-  const Matrix6 C = meshRestoring(hull);
-  const Matrix6& Cs = hull.strip.restoring();
-  std::printf("C33 mesh %.4e strip %.4e | C55 mesh %.4e strip %.4e | C35 mesh %.4e strip %.4e\n", C(2, 2),
-              Cs(2, 2), C(4, 4), Cs(4, 4), C(2, 4), Cs(2, 4));
-  EXPECT_NEAR(C(2, 2) / Cs(2, 2), 1.0, 0.02);
-  EXPECT_NEAR(C(4, 4) / Cs(4, 4), 1.0, 0.02);
-  std::printf("A_inf33 %.4e A55 %.4e; state-space order %d\n", k.addedMassInfinite()(2, 2),
-              k.addedMassInfinite()(4, 4), memory->totalOrder());
-  const double slope = 2.0 * kPi / hull.L; // pitch RAO over the wave slope of a unit amplitude at lambda = L
-  for (double lambdaOverL : {1.0, 1.25, 1.5, 2.0, 3.0}) {
-    const double lambda = lambdaOverL * hull.L, omega = std::sqrt(g * 2.0 * kPi / lambda);
-    const auto sections = hull.strip.solveSections(omega);
-    const seakeeping::StripHydrodynamics h = hull.strip.radiation(sections, omega, 0.0);
-    const seakeeping::StripExcitation X = hull.strip.excitationParts(sections, omega, kPi, 0.0);
-    const Mooring mooring = softMooring(hull);
-    const Eigen::Vector3d& G = hull.mass.centreOfGravity;
-    const MotionCoefficients mc{hull.strip.massMatrix(), h.addedMass, h.damping + aboutOrigin(mooring.damping, G),
-                                C + aboutOrigin(mooring.stiffness, G)};
-    const ComplexVector6 fk = solveMotionAmplitudes(omega, mc, X.froudeKrylov);
-    const ComplexVector6 full = hull.strip.motionAmplitudes(sections, omega, kPi, 0.0);
-    const Measured m = runInRegularWaves(hull, k, memory, lambda);
-    std::printf("lambda/L %.2f: heave td %.4f (%+.1f deg) fd-FK %.4f (%+.1f deg) full %.4f | pitch/slope td %.4f "
-                "(%+.1f deg) fd-FK %.4f (%+.1f deg) full %.4f\n",
-                lambdaOverL, std::abs(m.heave), radToDeg(std::arg(m.heave)), std::abs(fk(2)),
-                radToDeg(std::arg(fk(2))), std::abs(full(2)), std::abs(m.pitch) / slope,
-                radToDeg(std::arg(m.pitch)), std::abs(fk(4)) / slope, radToDeg(std::arg(fk(4))),
-                std::abs(full(4)) / slope);
-    EXPECT_LT(std::abs(m.heave - fk(2)), 0.10 * std::abs(fk(2))) << "heave, lambda/L " << lambdaOverL;
-    EXPECT_LT(std::abs(m.pitch - fk(4)), 0.10 * std::abs(fk(4))) << "pitch, lambda/L " << lambdaOverL;
-  }
+  compareWithTheFrequencyDomain(false);
 }
 
 // The strip excitation's Froude-Krylov part is the force the plug-in's pressure integration puts on
@@ -310,4 +342,80 @@ TEST(RegularWaveRao, StripFroudeKrylovExcitationIsThePressureModelsForceOnTheHel
       EXPECT_GT(parts.diffraction.norm(), 0.0);
     }
   }
+}
+
+// With the diffraction force (DiffractionForce.h, the strip theory's diffraction part per wave
+// component) the plug-in's runs reproduce the FULL strip RAO: the frequency-domain solve with the
+// whole strip excitation (Froude-Krylov + diffraction), the mesh's C and the mooring as above.
+// Asserted: the complex RAO within 10 % in heave and pitch (the tolerance), and the
+// amplitudes within 10 % of the strip theory's own RAO (StripTheory::motionAmplitudes: the strip's
+// C, no mooring), the test read literally. Measured at lambda / L = 1.0, 1.25, 1.5, 2.0, 3.0,
+// time domain / frequency domain - 1 and phase difference:
+//   heave -2.0 % +0.9 deg, -2.0 % +0.6 deg, -1.9 % +0.4 deg, -1.7 % +0.2 deg, -1.4 % 0.0 deg;
+//   pitch -2.2 % +0.7 deg, -2.2 % +0.5 deg, -2.1 % +0.4 deg, -2.0 % +0.2 deg, -1.8 % 0.0 deg;
+// against the strip theory's own RAO: heave -1.7, -1.7, -1.6, -1.5, -1.1 %, pitch -0.9, -1.0,
+// -1.0, -0.9, -0.8 %. The rest is again the time step (as above).
+TEST(RegularWaveRao, WithTheDiffractionForceTheRunsAgreeWithTheFullStripRao) {
+  compareWithTheFrequencyDomain(true);
+}
+
+// The LoadModel's phase convention against the wave field itself: for a hull held with its origin
+// away from the field's origin in a wave with a non-zero component phase, the force is
+// Re(H_D eta_c e^{i w t}) with eta_c the complex elevation at the origin, here fitted from the
+// field's own elevation there (WaveField::elevation): so H_D is applied relative to the wave crest
+// at the body origin, as strip theory defines it. Within 1e-9 of |H_D| (the fit's round-off). And
+// the force is turned with the body and its moment carried from O to G.
+TEST(RegularWaveRao, DiffractionForceIsRelativeToTheWaveCrestAtTheBodyOrigin) {
+  const double omega = 4.0, period = 2.0 * kPi / omega, amplitude = 0.01;
+  auto waves = std::make_shared<WaveField>(WaveField::regular(2.0 * amplitude, period, 0.6, 0.9));
+  ComplexVector6 H;
+  H << Complex(1, 2), Complex(-3, 0.5), Complex(4, -1), Complex(0.2, 0.3), Complex(-2, 1), Complex(0.5, -0.5);
+  DiffractionForce d(waves, {H});
+  const Eigen::Vector2d o(1.3, -0.7);
+  std::vector<double> t, eta;
+  std::vector<std::vector<double>> f(6);
+  for (int n = 0; n < 64; ++n) {
+    t.push_back(n * period / 64);
+    eta.push_back(waves->elevation(o.x(), o.y(), t.back()));
+    const Vector6d fn = d.bodyForce(t.back(), o);
+    for (int i = 0; i < 6; ++i) f[i].push_back(fn(i));
+  }
+  const Complex etaC = fitHarmonic(t, eta, omega);
+  for (int i = 0; i < 6; ++i)
+    EXPECT_LT(std::abs(fitHarmonic(t, f[i], omega) - H(i) * etaC), 1e-9 * std::abs(H(i))) << "dof " << i + 1;
+
+  RigidBodyState s;
+  s.pose = Pose::fromEuler(0.1, -0.05, 0.7, {o.x(), o.y(), -0.2});
+  s.centreOfGravity = {0.1, 0.0, -0.05};
+  s.time = 0.3;
+  const Wrench w = d.compute(s, 0.01);
+  const Eigen::Matrix3d R = s.pose.rotation.toRotationMatrix();
+  const Vector6d body = d.bodyForce(s.time, s.pose.position.head<2>());
+  EXPECT_LT((w.force - R * body.head<3>()).norm(), 1e-12 * body.norm());
+  const Eigen::Vector3d arm = R * (-s.centreOfGravity);
+  EXPECT_LT((w.moment - R * body.tail<3>() - arm.cross(w.force)).norm(), 1e-12 * body.norm());
+  // The ramp of WaveRamp.h: r(1 s) = 1/2 for a 2 s ramp, zero at the start.
+  const Vector6d unramped = d.bodyForce(1.0, o);
+  d.setRamp(2.0);
+  EXPECT_EQ(d.bodyForce(0.0, o).norm(), 0.0);
+  EXPECT_LT((d.bodyForce(1.0, o) - 0.5 * unramped).norm(), 1e-12 * unramped.norm());
+}
+
+TEST(RegularWaveRao, DiffractionForceBadInputIsAnError) {
+  auto one = std::make_shared<WaveField>(WaveField::regular(0.02, 1.5, kPi));
+  const ComplexVector6 H = ComplexVector6::Constant(Complex(1.0, 0.0));
+  EXPECT_NE(test::errorOf([&] { DiffractionForce(one, {}); }).find("empty"), std::string::npos);
+  EXPECT_NE(test::errorOf([&] {
+              DiffractionForce(one, {H, H});
+            }).find("2 entries but the wave field has 1"),
+            std::string::npos);
+  EXPECT_NE(test::errorOf([&] { DiffractionForce(nullptr, {H}); }).find("no wave field"), std::string::npos);
+  ComplexVector6 bad = H;
+  bad(3) = Complex(std::nan(""), 0.0);
+  EXPECT_NE(test::errorOf([&] { DiffractionForce(one, {bad}); }).find("entry 0 is not finite"), std::string::npos);
+  DiffractionForce d(one, {H});
+  EXPECT_NE(test::errorOf([&] { d.setRamp(-1.0); }).find("must be >= 0"), std::string::npos);
+  const Wigley hull;
+  EXPECT_NE(test::errorOf([&] { stripDiffractionTransfer(hull.strip, WaveField::calm(), 0.0); }).find("calm"),
+            std::string::npos);
 }
