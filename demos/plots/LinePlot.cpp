@@ -95,7 +95,13 @@ std::pair<double, double> LinePlot::yLimits() const {
     for (std::size_t i = 0; i < s.y.size(); ++i)
       if (s.x[i] >= x0 && s.x[i] <= x1) lo = std::min(lo, s.y[i]), hi = std::max(hi, s.y[i]);
   if (zeroLine_ && lo <= hi) lo = std::min(lo, 0.0), hi = std::max(hi, 0.0);
-  return paddedExtent(lo, hi);
+  // Headroom for the legend box in the top right corner: about 8 % of the range per entry, so the
+  // curves' peaks do not run under it.
+  const auto entries =
+      std::count_if(series_.begin(), series_.end(), [](const Series& s) { return !s.label.empty(); });
+  auto [bottom, top] = paddedExtent(lo, hi);
+  top += 0.08 * static_cast<double>(entries) * (top - bottom);
+  return {bottom, top};
 }
 
 void LinePlot::write(const std::filesystem::path& file, int width, int height) const {

@@ -98,9 +98,10 @@ TEST(Plot, AxisLimitsCoverTheData) {
   LinePlot p("t", "x", "y");
   p.line("a", {0, 10}, {-2, 3});
   EXPECT_EQ(p.xLimits(), std::make_pair(0.0, 10.0));
-  // 4 % margins on y: 5 * 0.04 = 0.2.
+  // 4 % margins on y: 5 * 0.04 = 0.2, and 8 % of the padded range (5.4) on top for the one legend
+  // entry: 3.2 + 0.432.
   EXPECT_NEAR(p.yLimits().first, -2.2, 1e-12);
-  EXPECT_NEAR(p.yLimits().second, 3.2, 1e-12);
+  EXPECT_NEAR(p.yLimits().second, 3.632, 1e-12);
   LinePlot flat("t", "x", "y");
   flat.line("a", {0, 1}, {2, 2});
   EXPECT_LT(flat.yLimits().first, 2.0);
