@@ -80,6 +80,12 @@ struct EnvironmentSpec {
   /// current section.
   bool hullDrag = false;
   std::string waveDrift = "off"; ///< off | mean | slow (Newman)
+  /// WAMIT mean drift (.8 or .9, resolved against the scenario's folder) instead of the hull's own
+  /// coefficients (hydro/environment/ImportedDriftCoefficients.h), with the run's ULEN and the
+  /// WAMIT body origin's (x, y) in the hull's body frame (x forward, y to port as WAMIT's axes).
+  std::optional<std::filesystem::path> waveDriftFile;
+  double waveDriftUlen = 1.0;                  ///< m
+  std::array<double, 2> waveDriftOrigin{0, 0}; ///< m
 };
 
 struct SetPointSpec {

@@ -4,6 +4,7 @@
 #include "hydro/environment/CrossFlowDrag.h"
 #include "hydro/environment/CurrentDamping.h"
 #include "hydro/environment/CurrentLoad.h"
+#include "hydro/environment/ImportedDriftCoefficients.h"
 #include "hydro/environment/WaveDriftLoad.h"
 #include "hydro/environment/WindLoad.h"
 
@@ -90,12 +91,30 @@ ScenarioLoads::ScenarioLoads(const Scenario& sc, HullHydrodynamics& hydro, const
     hydro.addLoad(std::make_shared<CurrentDamping>(decay, currentVelocity));
   }
   if (env.waveDrift != "off") {
-    WaveDriftCoefficients d(stillWaterWaterline(mesh, rest, hydro.massProperties().centreOfGravity), p.draught,
-                            rho, g);
+    const Eigen::Vector3d& G = hydro.massProperties().centreOfGravity;
+    std::shared_ptr<const DriftCoefficientSource> d;
+    if (env.waveDriftFile) {
+      // WAMIT's mean drift: moments about its body origin O, moved to G with r = G - O.
+      WamitScaling scaling;
+      scaling.length = env.waveDriftUlen, scaling.density = rho, scaling.gravity = g;
+      ImportedDriftOptions o;
+      o.centreOfGravity = Eigen::Vector2d(G.x() - env.waveDriftOrigin[0], G.y() - env.waveDriftOrigin[1]);
+      o.gravity = g;
+      o.depth = waves->settings().depth;
+      try {
+        d = std::make_shared<ImportedDriftCoefficients>(
+            ImportedDriftCoefficients::fromWamit(readWamitMeanDrift(*env.waveDriftFile, scaling), o));
+      } catch (const Error& e) {
+        throw Error(sc.file.string() + ": environment.wave_drift_file: " + e.what());
+      }
+    } else {
+      d = std::make_shared<ComputedDriftCoefficients>(
+          WaveDriftCoefficients(stillWaterWaterline(mesh, rest, G), p.draught, rho, g));
+    }
     WaveDriftSettings s;
     s.mode = env.waveDrift == "mean" ? WaveDriftMode::Mean : WaveDriftMode::SlowDrift;
     s.ramp = sc.waveRamp;
-    hydro.addLoad(std::make_shared<WaveDriftLoad>(std::move(d), waves, s));
+    hydro.addLoad(std::make_shared<WaveDriftLoad>(d, waves, s));
   }
 
   const auto& c = sc.controller;

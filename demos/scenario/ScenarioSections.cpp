@@ -76,6 +76,18 @@ EnvironmentSpec readEnvironment(YamlFields f) {
   e.current = readCurrent(f.map("current"));
   e.hullDrag = f.flag("hull_drag", e.current.enabled);
   e.waveDrift = f.choice("wave_drift", "off", {"off", "mean", "slow"});
+  const std::string driftFile = f.text("wave_drift_file", "");
+  e.waveDriftUlen = f.number("wave_drift_ulen_m", 1.0, 1e-6, 1e5);
+  if (auto o = f.numbers("wave_drift_origin_m", 2, -1e5, 1e5)) e.waveDriftOrigin = {(*o)[0], (*o)[1]};
+  if (!driftFile.empty()) {
+    // Relative to the scenario file's folder, like the hull's mesh.
+    const std::filesystem::path given(driftFile);
+    e.waveDriftFile = given.is_absolute() ? given : std::filesystem::path(f.file()).parent_path() / given;
+    if (e.waveDrift == "off") f.fail("wave_drift_file", "needs environment.wave_drift: mean or slow");
+  } else {
+    for (const char* key : {"wave_drift_ulen_m", "wave_drift_origin_m"})
+      if (f.has(key)) f.fail(key, "is used only with environment.wave_drift_file");
+  }
   f.rejectUnknownKeys();
   return e;
 }
