@@ -1,11 +1,13 @@
 // Two-dimensional sections of strip theory (hydro/seakeeping/strip/): the complex exponential
-// integral, and Frank's close-fit method against exact limits of the semicircle and the rectangle.
+// integral, and Frank's close-fit method against Ursell's multipole solution for the semicircle and
+// exact limits of the semicircle and the rectangle.
 #include "hydro/core/Constants.h"
 #include "hydro/core/Error.h"
 #include "hydro/seakeeping/strip/CloseFitSection.h"
 #include "hydro/seakeeping/strip/ExponentialIntegral.h"
 #include "tests/support/SectionShapes.h"
 #include "tests/support/TestHelpers.h"
+#include "tests/support/UrsellMultipole.h"
 
 #include <cmath>
 #include <gtest/gtest.h>
@@ -76,6 +78,33 @@ TEST(CloseFitSection, LowFrequencyHeaveDampingFollowsHaskind) {
   const double abar =
       std::sqrt(s.damping(1, 1) * w * w * w / (kSeaWaterDensity * kStandardGravity * kStandardGravity));
   EXPECT_NEAR(abar / (2.0 * xi), 1.0, 0.08);
+}
+
+TEST(CloseFitSection, SemicircleHeaveConvergesToUrsellsMultipoleSolution) {
+  // The close-fit method against Ursell's (1949) multipole solution (tests/support/UrsellMultipole.h,
+  // converged to 3e-5 with 16 multipoles at nu R = 1; 8 multipoles differ by at most 4e-4, asserted
+  // below 1e-3) at nu R = 0.1 ... 2. Measured
+  // relative differences of a33 / b33 with 24 panels on the quarter circle: 0.85 / 0.56 % at
+  // nu R = 0.1, 1.75 / 0.77 % at 1, 1.36 / 2.7 % at 2; with 96 panels 0.21 / 0.14 %, 0.45 / 0.17 %,
+  // 0.36 / 0.62 %: first-order convergence in the panel size, as for constant-strength panels.
+  // Asserted: 96 panels within 1 % (the measured 0.62 % at most, with a margin), and the 96-panel
+  // difference at most half the 24-panel one
+  // in a33 (the method converges to Ursell's value, not to a value of its own).
+  const double R = 1.0;
+  for (double xi : {0.1, 0.5, 1.0, 2.0}) {
+    const auto exact = test::ursellSemicircleHeave(xi);
+    const auto coarse = test::ursellSemicircleHeave(xi, 8);
+    EXPECT_NEAR(coarse.addedMass, exact.addedMass, 1e-3 * exact.addedMass) << "nu R " << xi;
+    EXPECT_NEAR(coarse.damping, exact.damping, 1e-3 * exact.damping) << "nu R " << xi;
+    const double w = std::sqrt(xi * kStandardGravity / R), a = kSeaWaterDensity * kPi * R * R / 2.0;
+    const auto fine = solveCloseFitSection(semicircle(R, 96), w);
+    const auto rough = solveCloseFitSection(semicircle(R, 24), w);
+    EXPECT_NEAR(fine.addedMass(1, 1) / a, exact.addedMass, 0.01 * exact.addedMass) << "nu R " << xi;
+    EXPECT_NEAR(fine.damping(1, 1) / (a * w), exact.damping, 0.01 * exact.damping) << "nu R " << xi;
+    EXPECT_LT(std::abs(fine.addedMass(1, 1) / a - exact.addedMass),
+              0.5 * std::abs(rough.addedMass(1, 1) / a - exact.addedMass))
+        << "nu R " << xi;
+  }
 }
 
 TEST(CloseFitSection, SemicircleConvergesWithPanelsAndTheLidChangesNothingAwayFromIrregularFrequencies) {
