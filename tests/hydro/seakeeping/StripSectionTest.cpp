@@ -107,6 +107,28 @@ TEST(CloseFitSection, SemicircleHeaveConvergesToUrsellsMultipoleSolution) {
   }
 }
 
+TEST(CloseFitSection, SemicircleSwayConvergesToTheMultipoleSolutionAndRollVanishes) {
+  // Sway against the antisymmetric multipole solution (tests/support/UrsellMultipole.h; 8 and 16
+  // multipoles agree within 6e-4). Measured relative differences of a22 / b22 with 96 panels:
+  // 0.36 / 0.53 % at nu R = 0.1, 0.20 / 0.22 % at 0.5, 0.58 / 0.04 % at 1, 1.49 / 0.17 % at 2 (24
+  // panels: 6.0 / 0.67 % at 2). Asserted: within 2 % (the measured 1.49 % at most, with a margin).
+  // Roll about the centre of a circle moves no water (n_4 = y n_z - z n_y = 0 on the contour), so
+  // a44, b44 and the sway-roll coupling vanish: below 1e-9 of rho pi R^2 / 2.
+  const double R = 1.0;
+  for (double xi : {0.1, 0.5, 1.0, 2.0}) {
+    const auto exact = test::ursellSemicircleSway(xi);
+    const auto coarse = test::ursellSemicircleSway(xi, 8);
+    EXPECT_NEAR(coarse.addedMass, exact.addedMass, 1e-3 * exact.addedMass) << "nu R " << xi;
+    EXPECT_NEAR(coarse.damping, exact.damping, 1e-3 * exact.damping) << "nu R " << xi;
+    const double w = std::sqrt(xi * kStandardGravity / R), a = kSeaWaterDensity * kPi * R * R / 2.0;
+    const auto s = solveCloseFitSection(semicircle(R, 96), w);
+    EXPECT_NEAR(s.addedMass(0, 0) / a, exact.addedMass, 0.02 * exact.addedMass) << "nu R " << xi;
+    EXPECT_NEAR(s.damping(0, 0) / (a * w), exact.damping, 0.02 * exact.damping) << "nu R " << xi;
+    EXPECT_LT(std::abs(s.addedMass(2, 2)) + std::abs(s.addedMass(0, 2)), 1e-9 * a) << "nu R " << xi;
+    EXPECT_LT(std::abs(s.damping(2, 2)) + std::abs(s.damping(0, 2)), 1e-9 * a * w) << "nu R " << xi;
+  }
+}
+
 TEST(CloseFitSection, SemicircleConvergesWithPanelsAndTheLidChangesNothingAwayFromIrregularFrequencies) {
   // The exterior solution is unique: with and without Ohmatsu's lid, at w^2 R / g = 1 (below the
   // semicircle's first irregular frequency), a33 and b33 agree within 1.5 % at 24 panels, and 24
