@@ -68,14 +68,20 @@ ImportedDriftCoefficients::ImportedDriftCoefficients(std::vector<double> frequen
                                   [&](const Column& c) { return std::abs(c.heading - b) < kAngleTolerance; });
     if (!seen) columns.push_back({b, h, false});
   }
-  // Half-range tables (all headings within [0, pi]): mirror in the centre plane.
-  mirrored_ = std::all_of(columns.begin(), columns.end(),
-                          [](const Column& c) { return c.heading <= kPi + kAngleTolerance; });
+  // Half-range tables (all headings within [0, pi], or all within [pi, 2 pi] and 0): mirror in the
+  // centre plane, beta -> -beta.
+  auto onAxis = [](double b) { return b < kAngleTolerance || std::abs(b - kPi) < kAngleTolerance; };
+  const bool port = std::all_of(columns.begin(), columns.end(),
+                                [](const Column& c) { return c.heading <= kPi + kAngleTolerance; });
+  const bool starboard = std::all_of(columns.begin(), columns.end(), [&](const Column& c) {
+    return c.heading >= kPi - kAngleTolerance || onAxis(c.heading);
+  });
+  mirrored_ = port || starboard;
   if (mirrored_) {
     const std::size_t n = columns.size();
     for (std::size_t c = 0; c < n; ++c)
-      if (columns[c].heading > kAngleTolerance && columns[c].heading < kPi - kAngleTolerance)
-        columns.push_back({kTwoPi - columns[c].heading, columns[c].source, true});
+      if (!onAxis(columns[c].heading))
+        columns.push_back({reduceAngle(kTwoPi - columns[c].heading), columns[c].source, true});
   }
   std::sort(columns.begin(), columns.end(),
             [](const Column& a, const Column& b) { return a.heading < b.heading; });

@@ -7,12 +7,12 @@
 // project's body axes), that is exactly the relative heading beta of WaveDriftCoefficients.h:
 //   beta = BETA * pi / 180   (0 = following seas, 90 deg = waves from starboard toward port,
 //                              180 deg = head seas).
-// Headings are reduced to [0, 360) deg. A table whose headings all lie within [0, 180] deg is
-// taken as a hull symmetric about its centre plane y = 0 (WAMIT runs with ISX/ISY symmetry often
-// give only that half) and mirrored: D(-beta) = (X(beta), -Y(beta), -N(beta)) (the image of the
-// wave system in the plane y = 0 reverses the sway force and the yaw moment). After mirroring, the
-// headings must go round the circle with no gap wider than 90 deg (a single heading, or 0-90 deg
-// only, is refused: interpolating across such a gap would invent the drift of the missing side).
+// Headings are reduced to [0, 360) deg. A table whose headings all lie within [0, 180] deg (or
+// all within [180, 360] deg and 0, e.g. -180..0) is taken as a hull symmetric about its centre
+// plane y = 0 (WAMIT runs of symmetric hulls often give only that half) and mirrored: D(-beta) = (X(beta),
+// -Y(beta), -N(beta)) (the image of the wave system in the plane y = 0 reverses the sway force and the yaw
+// moment). After mirroring, the headings must go round the circle with no gap wider than 90 deg (a single heading,
+// or 0-90 deg only, is refused: interpolating across such a gap would invent the drift of the missing side).
 //
 // Interpolation: linear in heading (periodic over 360 deg) and linear in wave frequency w. The
 // query's wave number k becomes w by the dispersion relation w^2 = g k tanh(k h) at the depth of

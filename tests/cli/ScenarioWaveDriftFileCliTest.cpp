@@ -79,6 +79,16 @@ TEST(ScenarioWaveDriftFile, WamitTableGivesTheMeanDriftOfTheFile) {
   EXPECT_NEAR(drift["y_N"]["mean"].get<double>(), expected, 1e-4 * expected);
   EXPECT_NEAR(drift["y_N"]["std"].get<double>(), 0.0, 1e-4 * expected);
   EXPECT_NEAR(drift["x_N"]["mean"].get<double>(), 0.0, 1e-2 * expected);
+  EXPECT_NEAR(drift["n_Nm"]["mean"].get<double>(), 0.0, 1e-6 * expected);
+  // WAMIT's origin 5 m ahead of G (the box's G is at x = 0): the yaw moment about G is
+  // N_G = N_O - r_x Y = 0 - (-5 m) Y = 5 m * 7 538.9 N.
+  const auto ahead =
+      runDrift(temporaryDirectory(),
+               scenario("  wave_drift: mean\n  wave_drift_file: " + (dir / "wamit" / "box.8").string() +
+                        "\n  wave_drift_ulen_m: 2\n  wave_drift_origin_m: [5, 0]\n"));
+  ASSERT_EQ(ahead.exitCode, 0) << ahead.err;
+  EXPECT_NEAR(ahead.summary["loads"]["drift"]["n_Nm"]["mean"].get<double>(), 5.0 * expected,
+              1e-4 * 5.0 * expected);
   // The hull's own coefficients in the same sea differ (a different method, not this table).
   const auto own = runDrift(temporaryDirectory(), scenario("  wave_drift: mean\n"));
   ASSERT_EQ(own.exitCode, 0) << own.err;

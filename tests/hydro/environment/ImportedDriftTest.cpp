@@ -193,6 +193,19 @@ TEST(ImportedDriftCoefficients, HalfRangeTableIsMirroredInTheCentrePlane) {
       EXPECT_NEAR(a.y(), b.y(), 1e-9 * scale) << d;
       EXPECT_NEAR(a.z(), b.z(), 1e-9 * scale * L) << d;
     }
+  // The starboard half (-180..0 deg) is mirrored the same way.
+  std::vector<double> starboardBeta;
+  std::vector<Eigen::Vector3d> starboardValues;
+  for (int d = -180; d <= 0; d += 10) starboardBeta.push_back(degToRad(d));
+  for (double wj : w)
+    for (double b : starboardBeta) starboardValues.push_back(computed.at(wj * wj / kG, b));
+  const ImportedDriftCoefficients s(w, starboardBeta, starboardValues);
+  EXPECT_TRUE(s.mirrored());
+  for (int d = 10; d < 180; d += 10) {
+    const Eigen::Vector3d a = s.atFrequency(0.8, degToRad(d)), b = computed.at(0.8 * 0.8 / kG, degToRad(d));
+    EXPECT_NEAR(a.y(), b.y(), 1e-9 * scale) << d;
+    EXPECT_NEAR(a.z(), b.z(), 1e-9 * scale * L) << d;
+  }
   // Explicitly: 270 deg is 90 deg with the sway force and yaw moment reversed.
   const Eigen::Vector3d p = t.atFrequency(0.8, 0.5 * kPi), m = t.atFrequency(0.8, 1.5 * kPi);
   EXPECT_NEAR(m.x(), p.x(), 1e-12 * scale);
