@@ -21,6 +21,17 @@ Pose boxPose() {
   return Pose{Eigen::Quaterniond::Identity(), {0, 0, -kT}};
 }
 
+// One deep-water regular wave component.
+WaveComponent regularWave(double amplitude, double omega, double direction, double phase = 0.0) {
+  WaveComponent c;
+  c.amplitude = amplitude;
+  c.omega = omega;
+  c.waveNumber = omega * omega / kStandardGravity;
+  c.direction = direction;
+  c.phase = phase;
+  return c;
+}
+
 HeadTransverseDecomposition boxModel(DecompositionVariant v, double b = 1.76) {
   DecompositionSettings s;
   s.variant = v;
@@ -118,12 +129,7 @@ TEST(HeadTransverseDecomposition, RadiationCoefficientsAreTheModelsAndPassive) {
 TEST(HeadTransverseDecomposition, KinematicAndExcitationSignalsAreTheSteadyResponse) {
   // One regular wave: the time signals are Re(X e^{i phi}) with phi = k x_G - w t + eps.
   const HeadTransverseDecomposition m = boxModel(DecompositionVariant::Physical);
-  WaveComponent c;
-  c.amplitude = 0.7;
-  c.omega = 0.8;
-  c.waveNumber = c.omega * c.omega / kStandardGravity;
-  c.direction = kPi; // toward -x: head seas for a ship heading +x
-  c.phase = 0.3;
+  const WaveComponent c = regularWave(0.7, 0.8, kPi, 0.3); // toward -x: head seas for a ship heading +x
   const WaveField waves({c});
   const DecomposedResponse r = m.response(0.7, 0.8, kPi);
   for (double t : {0.0, 1.3, 4.0}) {
@@ -145,11 +151,7 @@ TEST(HeadTransverseDecomposition, TimeDomainLoadSettlesOnTheSteadyHeaveAmplitude
   const TriangleMesh mesh = meshgen::boxBarge(kL, kB, kD, 4);
   const double w = 0.9;
   auto model = std::make_shared<HeadTransverseDecomposition>(boxModel(DecompositionVariant::Physical));
-  WaveComponent c;
-  c.amplitude = 0.5;
-  c.omega = w;
-  c.waveNumber = w * w / kStandardGravity;
-  c.direction = kPi;
+  const WaveComponent c = regularWave(0.5, w, kPi);
   auto waves = std::make_shared<WaveField>(std::vector<WaveComponent>{c});
   HullHydrodynamics hydro(mesh, boxMass(), waves, model->radiationCoefficients(w));
   hydro.setPressureIntegration(false);
@@ -186,11 +188,7 @@ TEST(HeadTransverseDecomposition, LoadRampsTheWaveExcitationInLikeThePressureMod
   // unramped one: 0 at t = 0, 1/2 at t = T / 2, 1 from T on. Exact up to rounding (1e-9 relative).
   const double w = 0.9;
   auto model = std::make_shared<HeadTransverseDecomposition>(boxModel(DecompositionVariant::Physical));
-  WaveComponent c;
-  c.amplitude = 0.5;
-  c.omega = w;
-  c.waveNumber = w * w / kStandardGravity;
-  c.direction = 0.75 * kPi;
+  const WaveComponent c = regularWave(0.5, w, 0.75 * kPi);
   auto waves = std::make_shared<WaveField>(std::vector<WaveComponent>{c});
   HeadTransverseDecompositionLoad unramped(model, waves), ramped(model, waves);
   ramped.setRamp(20.0);

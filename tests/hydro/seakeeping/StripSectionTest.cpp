@@ -80,29 +80,37 @@ TEST(CloseFitSection, LowFrequencyHeaveDampingFollowsHaskind) {
   EXPECT_NEAR(abar / (2.0 * xi), 1.0, 0.08);
 }
 
+// The close-fit coefficients of mode k (0 sway, 1 heave) of the semicircle R = 1 at nu R = xi with
+// `panels` on its quarter, in the multipole solution's non-dimensional form.
+test::SemicircleCoefficients closeFitSemicircle(int k, double xi, int panels) {
+  const double w = std::sqrt(xi * kStandardGravity), a = kSeaWaterDensity * kPi / 2.0;
+  const auto s = solveCloseFitSection(semicircle(1.0, panels), w);
+  return {s.addedMass(k, k) / a, s.damping(k, k) / (a * w)};
+}
+
+// The multipole reference with 16 terms, checked against 8 terms within 1e-3.
+template <class Solution> test::SemicircleCoefficients convergedMultipoles(Solution solve, double xi) {
+  const auto exact = solve(xi, 16), coarse = solve(xi, 8);
+  EXPECT_NEAR(coarse.addedMass, exact.addedMass, 1e-3 * exact.addedMass) << "nu R " << xi;
+  EXPECT_NEAR(coarse.damping, exact.damping, 1e-3 * exact.damping) << "nu R " << xi;
+  return exact;
+}
+
 TEST(CloseFitSection, SemicircleHeaveConvergesToUrsellsMultipoleSolution) {
   // The close-fit method against Ursell's (1949) multipole solution (tests/support/UrsellMultipole.h,
-  // converged to 3e-5 with 16 multipoles at nu R = 1; 8 multipoles differ by at most 4e-4, asserted
-  // below 1e-3) at nu R = 0.1 ... 2. Measured
-  // relative differences of a33 / b33 with 24 panels on the quarter circle: 0.85 / 0.56 % at
-  // nu R = 0.1, 1.75 / 0.77 % at 1, 1.36 / 2.7 % at 2; with 96 panels 0.21 / 0.14 %, 0.45 / 0.17 %,
-  // 0.36 / 0.62 %: first-order convergence in the panel size, as for constant-strength panels.
-  // Asserted: 96 panels within 1 % (the measured 0.62 % at most, with a margin), and the 96-panel
-  // difference at most half the 24-panel one
-  // in a33 (the method converges to Ursell's value, not to a value of its own).
-  const double R = 1.0;
+  // converged to 3e-5 with 16 multipoles at nu R = 1; 8 multipoles differ by at most 4e-4) at
+  // nu R = 0.1 ... 2. Measured relative differences of a33 / b33 with 24 panels on the quarter
+  // circle: 0.85 / 0.56 % at nu R = 0.1, 1.75 / 0.77 % at 1, 1.36 / 2.7 % at 2; with 96 panels
+  // 0.21 / 0.14 %, 0.45 / 0.17 %, 0.36 / 0.62 %: first-order convergence in the panel size, as for
+  // constant-strength panels. Asserted: 96 panels within 1 % (the measured 0.62 % at most, with a
+  // margin), and the 96-panel difference in a33 at most half the 24-panel one (the method
+  // converges to Ursell's value, not to a value of its own).
   for (double xi : {0.1, 0.5, 1.0, 2.0}) {
-    const auto exact = test::ursellSemicircleHeave(xi);
-    const auto coarse = test::ursellSemicircleHeave(xi, 8);
-    EXPECT_NEAR(coarse.addedMass, exact.addedMass, 1e-3 * exact.addedMass) << "nu R " << xi;
-    EXPECT_NEAR(coarse.damping, exact.damping, 1e-3 * exact.damping) << "nu R " << xi;
-    const double w = std::sqrt(xi * kStandardGravity / R), a = kSeaWaterDensity * kPi * R * R / 2.0;
-    const auto fine = solveCloseFitSection(semicircle(R, 96), w);
-    const auto rough = solveCloseFitSection(semicircle(R, 24), w);
-    EXPECT_NEAR(fine.addedMass(1, 1) / a, exact.addedMass, 0.01 * exact.addedMass) << "nu R " << xi;
-    EXPECT_NEAR(fine.damping(1, 1) / (a * w), exact.damping, 0.01 * exact.damping) << "nu R " << xi;
-    EXPECT_LT(std::abs(fine.addedMass(1, 1) / a - exact.addedMass),
-              0.5 * std::abs(rough.addedMass(1, 1) / a - exact.addedMass))
+    const auto exact = convergedMultipoles([](double x, int n) { return test::ursellSemicircleHeave(x, n); }, xi);
+    const auto fine = closeFitSemicircle(1, xi, 96), rough = closeFitSemicircle(1, xi, 24);
+    EXPECT_NEAR(fine.addedMass, exact.addedMass, 0.01 * exact.addedMass) << "nu R " << xi;
+    EXPECT_NEAR(fine.damping, exact.damping, 0.01 * exact.damping) << "nu R " << xi;
+    EXPECT_LT(std::abs(fine.addedMass - exact.addedMass), 0.5 * std::abs(rough.addedMass - exact.addedMass))
         << "nu R " << xi;
   }
 }
@@ -114,16 +122,13 @@ TEST(CloseFitSection, SemicircleSwayConvergesToTheMultipoleSolutionAndRollVanish
   // panels: 6.0 / 0.67 % at 2). Asserted: within 2 % (the measured 1.49 % at most, with a margin).
   // Roll about the centre of a circle moves no water (n_4 = y n_z - z n_y = 0 on the contour), so
   // a44, b44 and the sway-roll coupling vanish: below 1e-9 of rho pi R^2 / 2.
-  const double R = 1.0;
   for (double xi : {0.1, 0.5, 1.0, 2.0}) {
-    const auto exact = test::ursellSemicircleSway(xi);
-    const auto coarse = test::ursellSemicircleSway(xi, 8);
-    EXPECT_NEAR(coarse.addedMass, exact.addedMass, 1e-3 * exact.addedMass) << "nu R " << xi;
-    EXPECT_NEAR(coarse.damping, exact.damping, 1e-3 * exact.damping) << "nu R " << xi;
-    const double w = std::sqrt(xi * kStandardGravity / R), a = kSeaWaterDensity * kPi * R * R / 2.0;
-    const auto s = solveCloseFitSection(semicircle(R, 96), w);
-    EXPECT_NEAR(s.addedMass(0, 0) / a, exact.addedMass, 0.02 * exact.addedMass) << "nu R " << xi;
-    EXPECT_NEAR(s.damping(0, 0) / (a * w), exact.damping, 0.02 * exact.damping) << "nu R " << xi;
+    const auto exact = convergedMultipoles([](double x, int n) { return test::ursellSemicircleSway(x, n); }, xi);
+    const auto fine = closeFitSemicircle(0, xi, 96);
+    EXPECT_NEAR(fine.addedMass, exact.addedMass, 0.02 * exact.addedMass) << "nu R " << xi;
+    EXPECT_NEAR(fine.damping, exact.damping, 0.02 * exact.damping) << "nu R " << xi;
+    const double w = std::sqrt(xi * kStandardGravity), a = kSeaWaterDensity * kPi / 2.0;
+    const auto s = solveCloseFitSection(semicircle(1.0, 96), w);
     EXPECT_LT(std::abs(s.addedMass(2, 2)) + std::abs(s.addedMass(0, 2)), 1e-9 * a) << "nu R " << xi;
     EXPECT_LT(std::abs(s.damping(2, 2)) + std::abs(s.damping(0, 2)), 1e-9 * a * w) << "nu R " << xi;
   }
