@@ -127,7 +127,9 @@ ImportedDriftCoefficients ImportedDriftCoefficients::fromWamit(const WamitMeanDr
 }
 
 ImportedDriftCoefficients::FrequencyBracket ImportedDriftCoefficients::bracket(double omega) const {
-  require(std::isfinite(omega) && omega >= 0.0, "imported wave drift: wave frequency must be finite and >= 0");
+  // (if/throw rather than require: this runs per component and step, and require builds its message.)
+  if (!(std::isfinite(omega) && omega >= 0.0))
+    throw Error("imported wave drift: wave frequency must be finite and >= 0");
   if (omega < frequencies_.front()) return {-1, 0.0};                            // D = 0 below the table
   if (omega >= frequencies_.back()) return {long(frequencies_.size()) - 1, 0.0}; // held above it
   const auto upper = std::upper_bound(frequencies_.begin(), frequencies_.end(), omega);
@@ -137,7 +139,7 @@ ImportedDriftCoefficients::FrequencyBracket ImportedDriftCoefficients::bracket(d
 
 Eigen::Vector3d ImportedDriftCoefficients::interpolate(const FrequencyBracket& f, double beta) const {
   if (f.j < 0) return Eigen::Vector3d::Zero();
-  require(std::isfinite(beta), "imported wave drift: the wave heading is not finite");
+  if (!std::isfinite(beta)) throw Error("imported wave drift: the wave heading is not finite");
   const double b = reduceAngle(beta);
   const std::size_t H = headings_.size();
   // Bracketing columns h0, h1 with weight s of h1; the last pair wraps through 2 pi.
@@ -164,17 +166,20 @@ Eigen::Vector3d ImportedDriftCoefficients::atFrequency(double omega, double beta
 }
 
 Eigen::Vector3d ImportedDriftCoefficients::at(double waveNumber, double beta) const {
-  require(std::isfinite(waveNumber) && waveNumber >= 0.0,
-          "imported wave drift: wave number must be finite and >= 0");
-  if (waveNumber == 0.0) return Eigen::Vector3d::Zero();
-  return atFrequency(dispersionFrequency(waveNumber, depth_, gravity_), beta);
+  return interpolate(bracket(frequencyOf(waveNumber)), beta);
 }
 
 std::function<Eigen::Vector3d(double)> ImportedDriftCoefficients::atWaveNumber(double waveNumber) const {
-  require(std::isfinite(waveNumber) && waveNumber >= 0.0,
-          "imported wave drift: wave number must be finite and >= 0");
-  const FrequencyBracket f = bracket(waveNumber == 0.0 ? 0.0 : dispersionFrequency(waveNumber, depth_, gravity_));
+  const FrequencyBracket f = bracket(frequencyOf(waveNumber));
   return [this, f](double beta) { return interpolate(f, beta); };
+}
+
+double ImportedDriftCoefficients::frequencyOf(double waveNumber) const {
+  if (!(std::isfinite(waveNumber) && waveNumber >= 0.0))
+    throw Error("imported wave drift: wave number must be finite and >= 0");
+  if (waveNumber == 0.0) return 0.0;
+  if (std::isinf(depth_)) return std::sqrt(gravity_ * waveNumber); // deep water
+  return dispersionFrequency(waveNumber, depth_, gravity_);
 }
 
 } // namespace hullwave

@@ -73,6 +73,7 @@ private:
     double t = 0.0;
   };
   FrequencyBracket bracket(double omega) const;
+  double frequencyOf(double waveNumber) const; // w(k), dispersion at the options' depth
   Eigen::Vector3d interpolate(const FrequencyBracket& f, double beta) const;
   const Eigen::Vector3d& value(std::size_t j, std::size_t h) const { return values_[j * headings_.size() + h]; }
 
