@@ -125,12 +125,20 @@ Scenario loadScenario(const std::filesystem::path& file) {
   }
   {
     auto r = f.map("radiation");
-    s.radiation.method = r.choice("method", "estimate", {"estimate", "fractions"});
-    // The strip-theory estimate brings its own added mass and viscous roll damping: the keys that
-    // only the fractions method reads would be silently ignored, so they are refused.
+    s.radiation.method = r.choice("method", "estimate", {"estimate", "fractions", "strip"});
+    // The strip-theory estimate and strip theory bring their own added mass and viscous roll
+    // damping (strip theory its wave damping too): the keys they do not read would be silently
+    // ignored, so they are refused.
     for (const char* key : {"added_mass_fraction", "roll_damping_quadratic"})
-      if (s.radiation.method == "estimate" && r.has(key))
-        r.fail(key, "is used only with radiation.method: fractions (the estimate computes it from the hull)");
+      if (s.radiation.method != "fractions" && r.has(key))
+        r.fail(key, "is used only with radiation.method: fractions (" + s.radiation.method +
+                        " computes it from the hull)");
+    if (s.radiation.method == "strip" && r.has("critical_damping"))
+      r.fail("critical_damping",
+             "is not used with radiation.method: strip (its damping is the strip theory's B(w))");
+    if (s.radiation.method == "strip" && s.forceModel != "pressure")
+      r.fail("method", "strip (Cummins' equation) needs force_model: pressure (seed 001's model brings its own "
+                       "radiation)");
     if (auto a = r.numbers("added_mass_fraction", 6, 0.0, 10.0))
       std::copy(a->begin(), a->end(), s.radiation.addedMassFraction.begin());
     if (auto z = r.numbers("critical_damping", 6, 0.0, 10.0))

@@ -3,10 +3,14 @@
 #include "demos/scenario/ScenarioLoads.h"
 #include "hydro/core/Error.h"
 #include "hydro/forces/CalmWaterResistance.h"
+#include "hydro/forces/CumminsRadiation.h"
 #include "hydro/forces/HeadTransverseDecomposition.h"
 #include "hydro/forces/RadiationEstimate.h"
 #include "hydro/forces/SpeedController.h"
 #include "hydro/hull/HullImport.h"
+#include "hydro/seakeeping/RetardationFunction.h"
+#include "hydro/seakeeping/StateSpaceRadiation.h"
+#include "hydro/seakeeping/strip/StripRadiationTable.h"
 #include "plugin/BulletConversions.h"
 #include "plugin/DynamicsWorld.h"
 #include "plugin/HullRigidBody.h"
@@ -55,18 +59,60 @@ RadiationCoefficients radiationFromFractions(const RadiationSpec& spec, const Ma
   return r;
 }
 
+/// The scenario's radiation: constant coefficients, and for `strip` the memory force of Cummins'
+/// equation that goes with them.
+struct ScenarioRadiation {
+  RadiationCoefficients coefficients;
+  std::shared_ptr<CumminsRadiation> memory; ///< strip only
+};
+
+/// Frequency-dependent radiation from the hull's own strip theory in the time domain: A_inf (by
+/// Ogilvie's relation from the strip A(w)) in the implicit added mass about G, the strip theory's
+/// viscous roll damping as linear roll damping, and the memory force of B(w) by the state-space fit
+/// (StripRadiationTable.h, RetardationFunction.h, StateSpaceRadiation.h, CumminsRadiation.h). The
+/// retardation function is sampled at dt = 0.02 sqrt(L/g) over 40 sqrt(L/g) (2000 samples: 0.05 s
+/// and 107 s for a 70 m ship), which scales with the hull.
+ScenarioRadiation stripRadiation(const Scenario& sc, const TriangleMesh& mesh, const MassProperties& mp,
+                                 double rho, double g) {
+  seakeeping::StripTheoryOptions o;
+  o.density = rho, o.gravity = g;
+  const seakeeping::StripTheory theory(mesh, mp, o);
+  const double scale = std::sqrt(theory.waterlineLength() / g);
+  RetardationSettings rs;
+  rs.timeStep = 0.02 * scale;
+  rs.duration = 40.0 * scale;
+  const auto table = seakeeping::stripRadiationTable(theory, seakeeping::retardationFrequencies(theory));
+  const RetardationFunction k = RetardationFunction::fromRadiation(table, rs);
+  ScenarioRadiation r;
+  r.coefficients.addedMass =
+      addedMassAboutCentreOfGravity(k.addedMassInfinite(), Eigen::Vector3d::Zero(), mp.centreOfGravity);
+  r.coefficients.rollDampingLinear = theory.viscousRollDamping();
+  r.memory =
+      std::make_shared<CumminsRadiation>(std::make_shared<const StateSpaceRadiation>(StateSpaceRadiation::fit(k)));
+  Vector6d steady = Vector6d::Zero();
+  steady(0) = sc.ship.speed; // the linear perturbation about the steady course (CumminsRadiation.h)
+  r.memory->setReferenceVelocity(steady);
+  Matrix6d M = Matrix6d::Zero();
+  M.topLeftCorner<3, 3>() = mp.mass * Eigen::Matrix3d::Identity();
+  M.bottomRightCorner<3, 3>() = mp.inertia;
+  addHorizontalDecay(sc.radiation, M, r.coefficients);
+  return r;
+}
+
 /// The scenario's radiation: the strip-theory estimate from the hull (with the scenario's
-/// fractions of critical damping), or the plain fractions; plus the horizontal decay rates.
-RadiationCoefficients radiationFor(const Scenario& sc, const TriangleMesh& mesh, const MassProperties& mp,
-                                   const FloatingEquilibrium& eq, double rho, double g) {
-  if (sc.radiation.method == "fractions") return radiationFromFractions(sc.radiation, mp, eq, rho, g);
+/// fractions of critical damping), the plain fractions, or strip theory in the time domain; plus
+/// the horizontal decay rates.
+ScenarioRadiation radiationFor(const Scenario& sc, const TriangleMesh& mesh, const MassProperties& mp,
+                               const FloatingEquilibrium& eq, double rho, double g) {
+  if (sc.radiation.method == "fractions") return {radiationFromFractions(sc.radiation, mp, eq, rho, g), nullptr};
+  if (sc.radiation.method == "strip") return stripRadiation(sc, mesh, mp, rho, g);
   RadiationEstimateOptions o;
   o.density = rho, o.gravity = g;
   for (int i = 0; i < 6; ++i) o.criticalFractions(i) = sc.radiation.criticalDamping[i];
   const RadiationEstimate e = estimateRadiation(mesh, mp, eq.pose, o);
   RadiationCoefficients r = e.coefficients;
   addHorizontalDecay(sc.radiation, e.rigidMass, r);
-  return r;
+  return {r, nullptr};
 }
 
 } // namespace
@@ -102,8 +148,10 @@ ScenarioSimulation::ScenarioSimulation(const Scenario& sc, double seaRecordLengt
   capsize.rollThreshold = sc.rollThreshold;
   capsize.heelingAngle = std::min(capsize.heelingAngle, 0.5 * sc.rollThreshold);
   capsize.hysteresis = std::min(capsize.hysteresis, 0.5 * capsize.heelingAngle);
-  hull_ = &water.addHull(body_->body.get(), mesh_, mp, radiationFor(sc, mesh_, mp, eq, rho, g), capsize);
+  const ScenarioRadiation radiation = radiationFor(sc, mesh_, mp, eq, rho, g);
+  hull_ = &water.addHull(body_->body.get(), mesh_, mp, radiation.coefficients, capsize);
   auto& hydro = hull_->hydrodynamics();
+  if (radiation.memory) hydro.addLoad(radiation.memory);
   if (sc.forceModel != "pressure") {
     // Seed 001's model replaces the pressure integration, with its own radiation at the peak
     // frequency of the sea (or the regular wave's).
