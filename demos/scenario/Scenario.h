@@ -37,8 +37,12 @@ struct ShipSpec {
 
 struct RadiationSpec {
   /// "estimate": strip-wise Lewis-form added mass and damping from the hull
-  /// (hydro/forces/RadiationEstimate.h); "fractions": the fractions below.
+  /// (hydro/forces/RadiationEstimate.h); "fractions": the fractions below; "strip": the hull's
+  /// close-fit strip theory in the time domain (Cummins' equation).
   std::string method = "estimate";
+  /// strip only: add strip theory's diffraction force (hydro/forces/DiffractionForce.h), which the
+  /// pressure model of the incident wave leaves out.
+  bool diffraction = true;
   /// Fractions of the dry mass (surge, sway, heave) and of the dry inertia (roll, pitch, yaw).
   std::array<double, 6> addedMassFraction{0.05, 0.3, 1.0, 0.2, 1.0, 0.3};
   /// Fractions of critical damping of each DOF with hydrostatic restoring (heave, roll, pitch).

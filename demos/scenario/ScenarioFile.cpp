@@ -136,6 +136,9 @@ Scenario loadScenario(const std::filesystem::path& file) {
     if (s.radiation.method == "strip" && r.has("critical_damping"))
       r.fail("critical_damping",
              "is not used with radiation.method: strip (its damping is the strip theory's B(w))");
+    if (s.radiation.method != "strip" && r.has("diffraction"))
+      r.fail("diffraction", "is used only with radiation.method: strip");
+    s.radiation.diffraction = r.flag("diffraction", true);
     if (s.radiation.method == "strip" && s.forceModel != "pressure")
       r.fail("method", "strip (Cummins' equation) needs force_model: pressure (seed 001's model brings its own "
                        "radiation)");

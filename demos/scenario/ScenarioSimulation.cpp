@@ -4,6 +4,7 @@
 #include "hydro/core/Error.h"
 #include "hydro/forces/CalmWaterResistance.h"
 #include "hydro/forces/CumminsRadiation.h"
+#include "hydro/forces/DiffractionForce.h"
 #include "hydro/forces/HeadTransverseDecomposition.h"
 #include "hydro/forces/RadiationEstimate.h"
 #include "hydro/forces/SpeedController.h"
@@ -63,17 +64,19 @@ RadiationCoefficients radiationFromFractions(const RadiationSpec& spec, const Ma
 /// equation that goes with them.
 struct ScenarioRadiation {
   RadiationCoefficients coefficients;
-  std::shared_ptr<CumminsRadiation> memory; ///< strip only
+  std::shared_ptr<CumminsRadiation> memory;      ///< strip only
+  std::shared_ptr<DiffractionForce> diffraction; ///< strip only, in waves, unless switched off
 };
 
-/// Frequency-dependent radiation from the hull's own strip theory in the time domain: A_inf (by
+/// Frequency-dependent radiation from the hull's own strip theory in the time domain, and its
+/// diffraction force (so that the pressure model's linearisation is strip theory's): A_inf (by
 /// Ogilvie's relation from the strip A(w)) in the implicit added mass about G, the strip theory's
 /// viscous roll damping as linear roll damping, and the memory force of B(w) by the state-space fit
 /// (StripRadiationTable.h, RetardationFunction.h, StateSpaceRadiation.h, CumminsRadiation.h). The
 /// retardation function is sampled at dt = 0.02 sqrt(L/g) over 40 sqrt(L/g) (2000 samples: 0.05 s
 /// and 107 s for a 70 m ship), which scales with the hull.
 ScenarioRadiation stripRadiation(const Scenario& sc, const TriangleMesh& mesh, const MassProperties& mp,
-                                 double rho, double g) {
+                                 const std::shared_ptr<const WaveField>& waves, double rho, double g) {
   seakeeping::StripTheoryOptions o;
   o.density = rho, o.gravity = g;
   const seakeeping::StripTheory theory(mesh, mp, o);
@@ -96,6 +99,13 @@ ScenarioRadiation stripRadiation(const Scenario& sc, const TriangleMesh& mesh, c
   M.topLeftCorner<3, 3>() = mp.mass * Eigen::Matrix3d::Identity();
   M.bottomRightCorner<3, 3>() = mp.inertia;
   addHorizontalDecay(sc.radiation, M, r.coefficients);
+  // The diffraction force of each wave component for the hull's heading (the components' headings
+  // relative to the bow at the start), ramped in with the waves.
+  if (sc.radiation.diffraction && !waves->components().empty()) {
+    r.diffraction = std::make_shared<DiffractionForce>(
+        waves, stripDiffractionTransfer(theory, *waves, sc.ship.heading, sc.ship.speed));
+    r.diffraction->setRamp(sc.waveRamp);
+  }
   return r;
 }
 
@@ -103,16 +113,17 @@ ScenarioRadiation stripRadiation(const Scenario& sc, const TriangleMesh& mesh, c
 /// fractions of critical damping), the plain fractions, or strip theory in the time domain; plus
 /// the horizontal decay rates.
 ScenarioRadiation radiationFor(const Scenario& sc, const TriangleMesh& mesh, const MassProperties& mp,
-                               const FloatingEquilibrium& eq, double rho, double g) {
-  if (sc.radiation.method == "fractions") return {radiationFromFractions(sc.radiation, mp, eq, rho, g), nullptr};
-  if (sc.radiation.method == "strip") return stripRadiation(sc, mesh, mp, rho, g);
+                               const FloatingEquilibrium& eq, const std::shared_ptr<const WaveField>& waves,
+                               double rho, double g) {
+  if (sc.radiation.method == "fractions") return {radiationFromFractions(sc.radiation, mp, eq, rho, g), {}, {}};
+  if (sc.radiation.method == "strip") return stripRadiation(sc, mesh, mp, waves, rho, g);
   RadiationEstimateOptions o;
   o.density = rho, o.gravity = g;
   for (int i = 0; i < 6; ++i) o.criticalFractions(i) = sc.radiation.criticalDamping[i];
   const RadiationEstimate e = estimateRadiation(mesh, mp, eq.pose, o);
   RadiationCoefficients r = e.coefficients;
   addHorizontalDecay(sc.radiation, e.rigidMass, r);
-  return {r, nullptr};
+  return {r, {}, {}};
 }
 
 } // namespace
@@ -148,10 +159,11 @@ ScenarioSimulation::ScenarioSimulation(const Scenario& sc, double seaRecordLengt
   capsize.rollThreshold = sc.rollThreshold;
   capsize.heelingAngle = std::min(capsize.heelingAngle, 0.5 * sc.rollThreshold);
   capsize.hysteresis = std::min(capsize.hysteresis, 0.5 * capsize.heelingAngle);
-  const ScenarioRadiation radiation = radiationFor(sc, mesh_, mp, eq, rho, g);
+  const ScenarioRadiation radiation = radiationFor(sc, mesh_, mp, eq, waves_, rho, g);
   hull_ = &water.addHull(body_->body.get(), mesh_, mp, radiation.coefficients, capsize);
   auto& hydro = hull_->hydrodynamics();
   if (radiation.memory) hydro.addLoad(radiation.memory);
+  if (radiation.diffraction) hydro.addLoad(radiation.diffraction);
   if (sc.forceModel != "pressure") {
     // Seed 001's model replaces the pressure integration, with its own radiation at the peak
     // frequency of the sea (or the regular wave's).

@@ -6,6 +6,9 @@
 #include <cmath>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
 
 using hullwave::test::runCli;
 using hullwave::test::temporaryDirectory;
@@ -13,7 +16,7 @@ using hullwave::test::writeFile;
 
 namespace {
 
-// The shipped 1k-triangle parabolic Wigley hull (L 3 m) in a regular head wave of lambda = 3 L.
+// The shipped 1k-triangle parabolic Wigley hull (L 3 m) with strip radiation in the sea given.
 std::string wigleyScenario(const std::string& sea, const std::string& extra = "") {
   return "hull:\n  sidecar: wigley_parabolic_1k.yaml\n" + sea + "radiation:\n  method: strip\n" + extra +
          "duration_s: 40\nstatistics_from_s: 20\ntime_step_s: 0.01\noutput_interval_s: 0.02\n";
@@ -48,20 +51,55 @@ TEST(ScenarioStripRadiation, CalmWaterStaysAtRest) {
   EXPECT_LT(std::abs(r.summary["pitch"]["max"].get<double>()), 1e-4);
 }
 
-TEST(ScenarioStripRadiation, LongHeadWaveIsFollowed) {
-  // lambda = 3 L (T 2.40 s, k = 0.698 /m), H = 0.045 m: the hull follows the long wave. Measured:
-  // heave amplitude (sqrt 2 std) 0.98 of the wave amplitude and pitch 1.02 of the wave slope k a;
-  // strip theory's frequency-domain RAO with its diffraction force (`hullwave rao`) is 0.90 and
-  // 0.96 here: the pressure model has no diffraction (docs/seakeeping.md). Asserted: within 10 %
-  // of the long-wave limits (1 and k a), the size of the O((k L)^2) corrections at lambda = 3 L.
-  const StripRun r = runScenario(
-      wigleyScenario("sea:\n  spectrum: regular\n  height_m: 0.045\n  period_s: 2.4\n  direction_deg: 180\n"));
-  ASSERT_EQ(r.exitCode, 0) << r.err;
-  const double a = 0.0225, k = 4.0 * M_PI * M_PI / (9.80665 * 2.4 * 2.4);
-  const double heave = std::sqrt(2.0) * r.summary["heave"]["std"].get<double>();
-  const double pitch = std::sqrt(2.0) * r.summary["pitch"]["std"].get<double>() * M_PI / 180.0;
-  EXPECT_NEAR(heave / a, 1.0, 0.10);
-  EXPECT_NEAR(pitch / (k * a), 1.0, 0.10);
+// `hullwave rao` for the same hull (its sidecar's mass properties): the amplitude of `dof` (1-6)
+// at head seas and frequency w.
+double stripRao(double omega, int dof) {
+  std::ostringstream args;
+  args.precision(10);
+  args << "rao '" << HULLWAVE_SOURCE_DIR
+       << "/meshes/wigley_parabolic_1k.stl' --mass 75.89983 --cog 0,0,-0.05238219"
+       << " --gyradii 0.105,0.75,0.75 --omega " << omega << ':' << omega << ":1";
+  const auto r = runCli(args.str());
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  std::istringstream csv(r.out);
+  std::string line;
+  std::getline(csv, line); // omega_rad_s,heading_deg,speed_m_s,dof,amplitude,phase_deg
+  while (std::getline(csv, line)) {
+    std::vector<std::string> f;
+    std::stringstream ls(line);
+    for (std::string c; std::getline(ls, c, ',');) f.push_back(c);
+    if (f.size() == 6 && std::stoi(f[3]) == dof) return std::stod(f[4]);
+  }
+  ADD_FAILURE() << "no dof " << dof << " in " << r.out;
+  return NAN;
+}
+
+TEST(ScenarioStripRadiation, TimeDomainRunReproducesTheFrequencyDomainRao) {
+  // The scenario runner's time-domain model with `radiation: strip` (the pressure model's exact
+  // Froude-Krylov and hydrostatic forces, strip theory's diffraction force and Cummins radiation)
+  // in regular head waves of steepness H / lambda = 1/200, against strip theory's RAO in the
+  // frequency domain (`hullwave rao`): heave amplitude (sqrt 2 std over 20-40 s, 13-20 periods after
+  // the ramp) over the wave amplitude, pitch over the wave slope k a. Measured: lambda / L = 1.25
+  // (near the heave and pitch resonance) heave 0.507 / 0.508, pitch 0.690 / 0.694; lambda / L = 2:
+  // 0.787 / 0.786, 0.882 / 0.886; lambda / L = 3: 0.901 / 0.903, 0.956 / 0.958. Asserted within 3 %:
+  // the measured 0.6 % at most, with a margin for the finite window and the second-order part of
+  // the exact pressure integration. Without the diffraction force heave is 0.98 at lambda / L = 3
+  // (the diffraction the pressure model alone lacks).
+  for (const double lambdaOverL : {1.25, 2.0, 3.0}) {
+    const double lambda = 3.0 * lambdaOverL, k = 2.0 * M_PI / lambda, omega = std::sqrt(9.80665 * k);
+    const double height = lambda / 200.0, a = height / 2.0;
+    std::ostringstream sea;
+    sea.precision(10);
+    sea << "sea:\n  spectrum: regular\n  height_m: " << height << "\n  period_s: " << 2.0 * M_PI / omega
+        << "\n  direction_deg: 180\n";
+    const StripRun r = runScenario(wigleyScenario(sea.str()));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const double heave = std::sqrt(2.0) * r.summary["heave"]["std"].get<double>() / a;
+    const double pitch = std::sqrt(2.0) * r.summary["pitch"]["std"].get<double>() * M_PI / 180.0 / (k * a);
+    const double raoHeave = stripRao(omega, 3), raoPitch = stripRao(omega, 5) / k;
+    EXPECT_NEAR(heave, raoHeave, 0.03 * raoHeave) << "lambda/L " << lambdaOverL;
+    EXPECT_NEAR(pitch, raoPitch, 0.03 * raoPitch) << "lambda/L " << lambdaOverL;
+  }
 }
 
 TEST(ScenarioStripRadiation, RefusesTheKeysItDoesNotUse) {
@@ -72,6 +110,11 @@ TEST(ScenarioStripRadiation, RefusesTheKeysItDoesNotUse) {
   const StripRun fractions = runScenario(wigleyScenario(calm, "  added_mass_fraction: [0, 0, 1, 0, 1, 0]\n"));
   EXPECT_EQ(fractions.exitCode, 2);
   EXPECT_NE(fractions.err.find("radiation.added_mass_fraction"), std::string::npos) << fractions.err;
+  std::string estimate = wigleyScenario(calm, "  diffraction: false\n");
+  estimate.replace(estimate.find("method: strip"), 13, "method: estimate");
+  const StripRun diffraction = runScenario(estimate);
+  EXPECT_EQ(diffraction.exitCode, 2);
+  EXPECT_NE(diffraction.err.find("radiation.diffraction"), std::string::npos) << diffraction.err;
   const StripRun seed =
       runScenario("force_model: seed001\n" +
                   wigleyScenario("sea:\n  spectrum: regular\n  height_m: 0.045\n  period_s: 2.4\n"));
