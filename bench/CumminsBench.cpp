@@ -2,11 +2,13 @@
 // evaluation per time step, through the LoadModel interface (frame changes included), by the
 // state-space path (the fast path; target <= 10% of HullStep/5000/128) and by the direct
 // convolution over a 100 s memory at h = 0.01 s (10^4 history points, for reference).
-// Data: the FPSO's WAMIT .1 when HULLWAVE_SHARED_DIR (environment) points at ../shared, else a
-// synthetic 6-DOF damping B_ii(w) = b_i w^2 e^{-(w/w0)^2} with heave-pitch and sway-roll-yaw
-// couplings (the label says which); counter "states" is the state-space model's total order.
+// Data: the FPSO's WAMIT .1 when HULLWAVE_SHARED_DIR (environment) points at ../shared, else the
+// 207 m ship's own strip theory (StripRadiationTable.h; the label says which); counter "states" is
+// the state-space model's total order.
 #include "hydro/forces/CumminsRadiation.h"
 #include "hydro/seakeeping/WamitOutput.h"
+#include "hydro/seakeeping/strip/StripRadiationTable.h"
+#include "meshes/generators/ShipHulls.h"
 
 #include <benchmark/benchmark.h>
 #include <cmath>
@@ -35,21 +37,14 @@ const Model& model() {
           std::make_shared<RetardationFunction>(RetardationFunction::fromRadiation(readWamitRadiation(fpso), rs));
       out.label = "FPSO WAMIT";
     } else {
-      std::vector<double> w;
-      std::vector<Matrix6> b;
-      const double scale[6] = {1e6, 1e6, 1e7, 1e9, 1e11, 1e11};
-      for (int i = 1; i <= 120; ++i) {
-        w.push_back(0.05 * i);
-        Matrix6 m = Matrix6::Zero();
-        const double shape = w.back() * w.back() * std::exp(-std::pow(w.back() / 0.8, 2));
-        for (int d = 0; d < 6; ++d) m(d, d) = scale[d] * shape;
-        m(2, 4) = m(4, 2) = 0.1 * std::sqrt(scale[2] * scale[4]) * shape;
-        m(1, 3) = m(3, 1) = 0.1 * std::sqrt(scale[1] * scale[3]) * shape;
-        m(1, 5) = m(5, 1) = 0.1 * std::sqrt(scale[1] * scale[5]) * shape;
-        b.push_back(m);
-      }
-      out.k = std::make_shared<RetardationFunction>(w, b, Matrix6::Zero(), rs);
-      out.label = "synthetic 6-DOF";
+      // The 207 m ship's own strip theory (meshes/ship_207m_5k.stl's generator; its mass
+      // properties as in RaoBench.cpp), the `radiation: strip` path of the scenario runner.
+      const seakeeping::StripTheory t(
+          meshgen::ship207m(50, 22),
+          MassProperties::fromRadiiOfGyration(5.780336e+07, {-0.560482, 0.0, 12.49783}, {13.332, 50.845, 52.0}));
+      out.k = std::make_shared<RetardationFunction>(RetardationFunction::fromRadiation(
+          seakeeping::stripRadiationTable(t, seakeeping::retardationFrequencies(t)), rs));
+      out.label = "207 m ship, strip theory";
     }
     out.ss = std::make_shared<StateSpaceRadiation>(StateSpaceRadiation::fit(*out.k));
     return out;
