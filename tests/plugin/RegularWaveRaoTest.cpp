@@ -72,35 +72,37 @@ WamitRadiation stripRadiation(const StripTheory& strip) {
 
 // The linear restoring of the plug-in's own pressure model about the body origin O (the strip's
 // reference point): central differences of the calm-water pressure force plus the weight under a
-// heave dz and a pitch dtheta about O at the equilibrium, C_ij = -dF_i / dx_j (moment about O).
+// heave dz and small rotations about O (roll, pitch) at the equilibrium, C_ij = -dF_i / dx_j
+// (moments about O).
 Matrix6 meshRestoring(const Wigley& hull) {
   auto calm = std::make_shared<WaveField>(WaveField::calm());
   FroudeKrylovForce pressure(hull.mesh, calm);
   pressure.setWaveArithmetic(Arithmetic::Double);
   const Pose& eq = hull.strip.equilibrium();
   const Eigen::Vector3d G = hull.mass.centreOfGravity;
-  auto wrenchAboutOrigin = [&](const Eigen::Vector3d& dx, double dTheta) {
+  auto wrenchAboutOrigin = [&](double dz, const Eigen::Vector3d& rotation) {
     RigidBodyState s;
     s.pose = eq;
-    s.pose.position += dx;
-    s.pose.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(dTheta, Eigen::Vector3d::UnitY())) * eq.rotation;
+    s.pose.position.z() += dz;
+    if (rotation.norm() > 0.0)
+      s.pose.rotation =
+          Eigen::Quaterniond(Eigen::AngleAxisd(rotation.norm(), rotation.normalized())) * eq.rotation;
     s.centreOfGravity = G;
     const Wrench p = pressure.compute(s);
-    const Eigen::Vector3d gw = s.pose.toWorld(G), o = s.pose.position;
-    const Eigen::Vector3d weight(0, 0, -hull.mass.mass * g);
+    const Eigen::Vector3d arm = s.pose.toWorld(G) - s.pose.position; // O to G
+    const Eigen::Vector3d total = p.force + Eigen::Vector3d(0, 0, -hull.mass.mass * g);
     Vector6d f;
-    f << p.force + weight, p.moment + (gw - o).cross(p.force + weight);
+    f << total, p.moment + arm.cross(total);
     return f;
   };
-  const double dz = 1e-4, dTheta = 1e-4;
+  const double d = 1e-4;
   Matrix6 C = Matrix6::Zero();
-  const Vector6d heave = (wrenchAboutOrigin({0, 0, dz}, 0) - wrenchAboutOrigin({0, 0, -dz}, 0)) / (2 * dz);
-  const Vector6d pitch =
-      (wrenchAboutOrigin({0, 0, 0}, dTheta) - wrenchAboutOrigin({0, 0, 0}, -dTheta)) / (2 * dTheta);
-  for (int i : {2, 4}) {
-    C(i, 2) = -heave(i);
-    C(i, 4) = -pitch(i);
-  }
+  C.col(2) =
+      -(wrenchAboutOrigin(d, Eigen::Vector3d::Zero()) - wrenchAboutOrigin(-d, Eigen::Vector3d::Zero())) / (2 * d);
+  for (int axis : {0, 1}) // roll, pitch
+    C.col(3 + axis) = -(wrenchAboutOrigin(0, d * Eigen::Vector3d::Unit(axis)) -
+                        wrenchAboutOrigin(0, -d * Eigen::Vector3d::Unit(axis))) /
+                      (2 * d);
   return C;
 }
 
@@ -123,7 +125,7 @@ Complex fitHarmonic(const std::vector<double>& t, const std::vector<double>& x, 
 // the hull 0.3 m down-wave after 40 s), which the linear frequency domain does not have and which
 // shifts the wave phase at the hull. Natural period 15 s (six times the longest wave period),
 // 30 % of critical: it acts on the wave-frequency surge only through k and c, which the frequency-
-// domain solve gets too (mooringMatrices).
+// domain solve gets too (aboutOrigin).
 struct SoftMooring final : LoadModel {
   double stiffness, damping, x0;
   SoftMooring(double k, double c, double x) : stiffness(k), damping(c), x0(x) {}
@@ -206,18 +208,39 @@ namespace {
 
 // The runs and the frequency-domain solutions at lambda / L = 1.0, 1.25, 1.5, 2.0, 3.0; `diffraction`
 // adds the diffraction force to the runs and the diffraction part to the frequency-domain excitation.
+// The hull, its Cummins model and its restoring, built once for the tests that run it.
+struct RunModel {
+  Wigley hull;
+  RetardationFunction k;
+  std::shared_ptr<const StateSpaceRadiation> memory;
+  Matrix6 C;
+
+  static RetardationSettings settings() {
+    RetardationSettings rs;
+    rs.timeStep = 0.01;
+    rs.duration = 10.0;
+    return rs;
+  }
+  RunModel()
+      : k(RetardationFunction::fromRadiation(stripRadiation(hull.strip), settings())),
+        memory(std::make_shared<const StateSpaceRadiation>(StateSpaceRadiation::fit(k))), C(meshRestoring(hull)) {}
+};
+
+const RunModel& runModel() {
+  static const RunModel model;
+  return model;
+}
+
 void compareWithTheFrequencyDomain(bool diffraction) {
-  const Wigley hull;
-  const WamitRadiation radiation = stripRadiation(hull.strip);
-  RetardationSettings rs;
-  rs.timeStep = 0.01;
-  rs.duration = 10.0;
-  const RetardationFunction k = RetardationFunction::fromRadiation(radiation, rs);
-  auto memory = std::make_shared<const StateSpaceRadiation>(StateSpaceRadiation::fit(k));
-  const Matrix6 C = meshRestoring(hull);
+  const RunModel& model = runModel();
+  const Wigley& hull = model.hull;
+  const RetardationFunction& k = model.k;
+  const auto& memory = model.memory;
+  const Matrix6& C = model.C;
   const Matrix6& Cs = hull.strip.restoring();
-  std::printf("C33 mesh %.4e strip %.4e | C55 mesh %.4e strip %.4e | C35 mesh %.4e strip %.4e\n", C(2, 2),
-              Cs(2, 2), C(4, 4), Cs(4, 4), C(2, 4), Cs(2, 4));
+  std::printf("C33 mesh %.4e strip %.4e | C44 mesh %.4e strip %.4e | C55 mesh %.4e strip %.4e | C35 mesh %.3e "
+              "strip %.3e\n",
+              C(2, 2), Cs(2, 2), C(3, 3), Cs(3, 3), C(4, 4), Cs(4, 4), C(2, 4), Cs(2, 4));
   EXPECT_NEAR(C(2, 2) / Cs(2, 2), 1.0, 0.02);
   EXPECT_NEAR(C(4, 4) / Cs(4, 4), 1.0, 0.02);
   std::printf("A_inf33 %.4e A55 %.4e; state-space order %d\n", k.addedMassInfinite()(2, 2),
@@ -269,8 +292,9 @@ void compareWithTheFrequencyDomain(bool diffraction) {
 // model of the same physics: solveMotionAmplitudes with strip theory's A(w), B(w), the plug-in's
 // own linear restoring C (meshRestoring: the pressure model integrates the exact mesh, so its C is
 // the one the runs feel; the strip's C, midpoint rule over 20 strips, is 0.2 % above it in C33 and
-// 0.8 % in C55, checked within 2 %), the soft mooring of both, and the Froude-Krylov part of the
-// strip excitation (the pressure model has no diffraction).
+// 0.8 % in C55, checked within 2 %, and 1.1 % below in C44, which head seas do not excite), the
+// soft mooring of both, and the Froude-Krylov part of the strip excitation (the pressure model has
+// no diffraction).
 // Asserted: the complex RAO (amplitude and phase) within 10 % of the frequency-domain one in heave
 // and pitch (the tolerance). Measured, time domain / frequency domain - 1 in amplitude and
 // phase difference, at lambda / L = 1.0, 1.25, 1.5, 2.0, 3.0:
