@@ -27,6 +27,7 @@ using Complex = std::complex<double>;
 namespace {
 
 constexpr double g = kStandardGravity;
+constexpr int kStepsPerPeriod = 40; // the runs' Bullet sub-step is T / 40
 
 // Journee's (1992) Wigley III (L 3 m, B 0.3 m, T 0.1875 m) with the mass properties of its shipped
 // sidecar (meshes/wigley_3_5k.yaml, the same as StripTheoryTest), on a coarse mesh (40 stations x 8
@@ -186,7 +187,7 @@ Measured runInRegularWaves(const Wigley& hull, const RetardationFunction& k,
     d->setRamp(3.0 * period);
     fh.hydrodynamics().addLoad(d);
   }
-  const int perPeriod = 40, periods = 30, fitted = 10;
+  const int perPeriod = kStepsPerPeriod, periods = 30, fitted = 10;
   const double h = period / perPeriod;
   const double pitch0 = -std::asin(eq.rotation.toRotationMatrix()(2, 0));
   std::vector<double> t, z, theta;
@@ -266,6 +267,13 @@ void compareWithTheFrequencyDomain(bool diffraction) {
     }
     const ComplexVector6 fk = solveMotionAmplitudes(omega, mc, diffraction ? X.total() : X.froudeKrylov);
     const ComplexVector6 full = hull.strip.motionAmplitudes(sections, omega, kPi, 0.0);
+    // Bullet's symplectic Euler moves x_n to x_{n+1} with v_{n+1} and the loads then see the pair
+    // (x_{n+1}, v_{n+1}): the velocity-dependent loads (Cummins' memory, the mooring's c) act with
+    // the velocity of half a step earlier, B v(t - h/2) = B v - (h/2) B v', a negative added mass
+    // (h/2) B. The frequency-domain solve with A - (h/2) B:
+    MotionCoefficients lagged = mc;
+    lagged.addedMass -= 0.5 * (2.0 * kPi / omega / kStepsPerPeriod) * mc.damping;
+    const ComplexVector6 xl = solveMotionAmplitudes(omega, lagged, diffraction ? X.total() : X.froudeKrylov);
     const Measured m = runInRegularWaves(hull, k, memory, lambda, diffraction);
     std::printf("%s lambda/L %.2f: heave td %.4f (%+.1f deg) fd %.4f (%+.1f deg) strip %.4f | pitch/slope td %.4f "
                 "(%+.1f deg) fd %.4f (%+.1f deg) strip %.4f\n",
@@ -273,8 +281,11 @@ void compareWithTheFrequencyDomain(bool diffraction) {
                 std::abs(fk(2)), radToDeg(std::arg(fk(2))), std::abs(full(2)), std::abs(m.pitch) / slope,
                 radToDeg(std::arg(m.pitch)), std::abs(fk(4)) / slope, radToDeg(std::arg(fk(4))),
                 std::abs(full(4)) / slope);
+    std::printf("  with the step lag: heave %.4f pitch/slope %.4f\n", std::abs(xl(2)), std::abs(xl(4)) / slope);
     EXPECT_LT(std::abs(m.heave - fk(2)), 0.10 * std::abs(fk(2))) << "heave, lambda/L " << lambdaOverL;
     EXPECT_LT(std::abs(m.pitch - fk(4)), 0.10 * std::abs(fk(4))) << "pitch, lambda/L " << lambdaOverL;
+    EXPECT_NEAR(std::abs(m.heave) / std::abs(xl(2)), 1.0, 0.02) << "heave (step lag), lambda/L " << lambdaOverL;
+    EXPECT_NEAR(std::abs(m.pitch) / std::abs(xl(4)), 1.0, 0.02) << "pitch (step lag), lambda/L " << lambdaOverL;
     if (diffraction) {
       EXPECT_NEAR(std::abs(m.heave) / std::abs(full(2)), 1.0, 0.10) << "heave, lambda/L " << lambdaOverL;
       EXPECT_NEAR(std::abs(m.pitch) / std::abs(full(4)), 1.0, 0.10) << "pitch, lambda/L " << lambdaOverL;
@@ -303,7 +314,11 @@ void compareWithTheFrequencyDomain(bool diffraction) {
 // What is left is Bullet's time step: at T / 120 the amplitudes come within 0.3-0.6 % (heave) and
 // 0.7-1.1 % (pitch), at T / 40 within 2.2 % (the error falls about in proportion to the step); the
 // wave height does not matter (H / lambda = 1/1000 gives the same amplitudes to 0.1 %), so the runs
-// are linear.
+// are linear. The first-order step error is the half-step lag of the velocity that the
+// velocity-dependent loads see (compareWithTheFrequencyDomain): with A - (h/2) B in the frequency
+// domain the runs agree within 0.6 % in heave and 0.8 % in pitch, asserted within 2 %: what remains
+// is the pressure model's Froude-Krylov force on the mesh against the strips' (up to 0.65 % in
+// pitch, the next test) and the Cummins fit's A(w), B(w) (0.9 %).
 // The diffraction the pressure model lacks: the full strip RAO (Froude-Krylov + diffraction) is
 // below the Froude-Krylov-only one by 15.0, 12.7, 11.5, 10.2, 8.6 % in heave and 11.0, 9.9, 9.3,
 // 8.5, 7.4 % in pitch at the same wavelengths, so the plug-in without diffraction is not within
@@ -378,7 +393,8 @@ TEST(RegularWaveRao, StripFroudeKrylovExcitationIsThePressureModelsForceOnTheHel
 //   heave -2.0 % +0.9 deg, -2.0 % +0.6 deg, -1.9 % +0.4 deg, -1.7 % +0.2 deg, -1.4 % 0.0 deg;
 //   pitch -2.2 % +0.7 deg, -2.2 % +0.5 deg, -2.1 % +0.4 deg, -2.0 % +0.2 deg, -1.8 % 0.0 deg;
 // against the strip theory's own RAO: heave -1.7, -1.7, -1.6, -1.5, -1.1 %, pitch -0.9, -1.0,
-// -1.0, -0.9, -0.8 %. The rest is again the time step (as above).
+// -1.0, -0.9, -0.8 %. The rest is again the time step's velocity lag (as above): with A - (h/2) B
+// within 0.6 % in heave and 0.9 % in pitch (asserted 2 %).
 TEST(RegularWaveRao, WithTheDiffractionForceTheRunsAgreeWithTheFullStripRao) {
   compareWithTheFrequencyDomain(true);
 }
