@@ -11,6 +11,7 @@
 #include "hydro/seakeeping/RetardationFunction.h"
 #include "hydro/seakeeping/StateSpaceRadiation.h"
 #include "hydro/seakeeping/WamitOutput.h"
+#include "hydro/seakeeping/strip/StripRadiationTable.h"
 #include "hydro/seakeeping/strip/StripTheory.h"
 #include "meshes/generators/HullGenerators.h"
 #include "tests/support/TestHelpers.h"
@@ -51,24 +52,13 @@ struct Wigley {
   Wigley() : mass(sidecarMass()), strip(mesh, mass, options()) {}
 };
 
-// Strip theory's A(w), B(w) at zero speed on a frequency grid, as the radiation data of a
-// RetardationFunction (WamitOutput.h's container; it is also what the NEMOH readers fill). The
-// viscous roll damping, a constant, is taken out of B44 (it is no wave radiation and would give K a
-// spike at t = 0); the time-domain model gets it as its linear roll damping instead.
+// Strip theory's A(w), B(w) at zero speed (StripRadiationTable.h: the viscous roll damping taken
+// out of B44; the runs get it as linear roll damping) on 0.5 .. 30 rad/s: B(w) of the 3 m hull has
+// died out at the top.
 WamitRadiation stripRadiation(const StripTheory& strip) {
-  WamitRadiation r;
-  for (int i = 0; i < 60; ++i) {
-    const double w = 0.5 + 0.5 * i; // 0.5 .. 30 rad/s: B(w) of the 3 m hull has died out at the top
-    const seakeeping::StripHydrodynamics h = strip.radiation(w, 0.0);
-    RadiationAtPeriod c;
-    c.omega = w;
-    c.period = 2.0 * kPi / w;
-    c.addedMass = h.addedMass;
-    c.damping = h.damping;
-    c.damping(3, 3) -= strip.viscousRollDamping();
-    r.periods.push_back(c);
-  }
-  return r;
+  std::vector<double> omegas;
+  for (int i = 0; i < 60; ++i) omegas.push_back(0.5 + 0.5 * i);
+  return seakeeping::stripRadiationTable(strip, omegas);
 }
 
 // The linear restoring of the plug-in's own pressure model about the body origin O (the strip's
