@@ -3,6 +3,7 @@
 #include "hydro/core/Constants.h"
 #include "hydro/core/Error.h"
 #include "hydro/environment/FlowLoad.h"
+#include "hydro/waves/WaveRamp.h"
 
 #include <cmath>
 #include <complex>
@@ -56,10 +57,8 @@ Wrench WaveDriftLoad::compute(const RigidBodyState& state, double) {
   const double psi = headingAngle(state.pose.rotation);
   const Eigen::Vector3d G = state.centreOfGravityWorld();
   Eigen::Vector3d f = headingAxesLoad(psi, G.x(), G.y(), state.time);
-  if (settings_.ramp > 0.0 && state.time < settings_.ramp) {
-    const double r = 0.5 * (1.0 - std::cos(kPi * std::max(0.0, state.time) / settings_.ramp));
-    f *= r * r;
-  }
+  const double r = waveRampFactor(state.time, settings_.ramp); // the force goes with a^2: r^2
+  f *= r * r;
   return headingAxesWrench(f.x(), f.y(), f.z(), psi);
 }
 

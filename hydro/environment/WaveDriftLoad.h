@@ -16,7 +16,7 @@
 // O(N) per step. Components of opposite signs of D (the yaw moment between quartering directions)
 // are kept apart so that the sign of the mean is right; their cross terms are dropped (an
 // approximation of the same order as Newman's). beta_i = th_i - psi, psi the ship's heading.
-// The loads are scaled by r(t)^2 of the wave ramp (FroudeKrylovForce.h) when a ramp is set.
+// The loads are scaled by r(t)^2 of the wave ramp (hydro/waves/WaveRamp.h) when a ramp is set.
 #include "hydro/environment/DriftCoefficientSource.h"
 #include "hydro/forces/LoadModel.h"
 #include "hydro/waves/WaveField.h"
