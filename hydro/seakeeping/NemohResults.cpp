@@ -3,6 +3,7 @@
 
 #include "hydro/core/Constants.h"
 #include "hydro/core/Error.h"
+#include "hydro/seakeeping/FortranNumber.h"
 
 #include <cctype>
 #include <cerrno>
@@ -26,16 +27,10 @@ std::vector<double> numbersOf(const std::filesystem::path& file, std::size_t lin
   std::string token;
   std::vector<double> numbers;
   while (tokens >> token) {
-    std::string t = token;
-    for (char& c : t)
-      if (c == 'D' || c == 'd') c = 'E';
-    char* end = nullptr;
-    errno = 0;
-    const double value = std::strtod(t.c_str(), &end);
-    require(end && *end == '\0' && errno == 0 && std::isfinite(value),
-            where(file, lineNumber) + "field " + std::to_string(numbers.size() + 1) + " ('" + token +
-                "') is not a finite number");
-    numbers.push_back(value);
+    const std::optional<double> value = parseFortranNumber(token);
+    require(value.has_value(), where(file, lineNumber) + "field " + std::to_string(numbers.size() + 1) + " ('" +
+                                   token + "') is not a finite number");
+    numbers.push_back(*value);
   }
   return numbers;
 }

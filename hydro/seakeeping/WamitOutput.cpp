@@ -4,6 +4,7 @@
 
 #include "hydro/core/Constants.h"
 #include "hydro/core/Error.h"
+#include "hydro/seakeeping/FortranNumber.h"
 
 #include <cerrno>
 #include <cmath>
@@ -81,14 +82,9 @@ std::vector<WamitNumericLine> readWamitNumericLines(const std::filesystem::path&
     std::string token;
     WamitNumericLine line{{}, lineNumber};
     while (tokens >> token) {
-      for (char& c : token)
-        if (c == 'D' || c == 'd') c = 'E';
-      char* end = nullptr;
-      errno = 0;
-      const double value = std::strtod(token.c_str(), &end);
-      require(end && *end == '\0' && errno == 0 && std::isfinite(value),
-              wamitLineLocation(file, lineNumber) + "'" + token + "' is not a finite number");
-      line.numbers.push_back(value);
+      const std::optional<double> value = parseFortranNumber(token);
+      require(value.has_value(), wamitLineLocation(file, lineNumber) + "'" + token + "' is not a finite number");
+      line.numbers.push_back(*value);
     }
     if (!line.numbers.empty()) lines.push_back(std::move(line));
   }
