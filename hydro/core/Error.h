@@ -13,7 +13,14 @@ public:
 };
 
 /// Throws Error(what) unless condition holds. For validating user input, not internal invariants.
+/// A message built by concatenation is built on every call, also when the condition holds: on a
+/// per-step path, test first and build the message only to throw.
 inline void require(bool condition, const std::string& what) {
+  if (!condition) throw Error(what);
+}
+
+/// The same for a fixed message: no std::string is made unless it throws (the per-step checks).
+inline void require(bool condition, const char* what) {
   if (!condition) throw Error(what);
 }
 
