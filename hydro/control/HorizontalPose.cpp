@@ -21,14 +21,6 @@ HorizontalPose measureHorizontalPose(const RigidBodyState& state) {
   return {g.x(), g.y(), headingAngle(state.pose.rotation)};
 }
 
-Wrench wrenchFromHeadingAxes(double surge, double sway, double yaw, double psi) {
-  const double c = std::cos(psi), s = std::sin(psi);
-  Wrench w;
-  w.force = Eigen::Vector3d(c * surge - s * sway, s * surge + c * sway, 0.0);
-  w.moment = Eigen::Vector3d(0.0, 0.0, yaw);
-  return w;
-}
-
 void requireSetting(bool ok, const char* source, const char* field, double value, const char* why) {
   if (ok) return;
   std::ostringstream s;

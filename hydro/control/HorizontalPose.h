@@ -18,10 +18,6 @@ struct HorizontalPose {
 /// The centre of gravity's (x, y) and the heading of the body x axis's horizontal projection.
 HorizontalPose measureHorizontalPose(const RigidBodyState& state);
 
-/// Turns a force (surge, sway) and yaw moment in the heading axes at `heading` into a hydro-frame
-/// Wrench about the centre of gravity.
-Wrench wrenchFromHeadingAxes(double surge, double sway, double yaw, double heading);
-
 /// Throws Error "<source>: <field> = <value> <why>" unless `ok`.
 void requireSetting(bool ok, const char* source, const char* field, double value, const char* why);
 

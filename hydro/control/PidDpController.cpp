@@ -1,5 +1,7 @@
 #include "hydro/control/PidDpController.h"
 
+#include "hydro/environment/FlowLoad.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -101,7 +103,7 @@ Wrench PidDpController::compute(const RigidBodyState& state, double h) {
   delivered_ = deliver(demand_, h, &lastAllocation_);
   if (allocation_) allocation_->accept(lastAllocation_);
   saturated_ = (demand_ - delivered_).norm() > 1e-6 * std::max(1.0, demand_.norm());
-  return wrenchFromHeadingAxes(delivered_.x(), delivered_.y(), delivered_.z(), measured.heading);
+  return headingAxesWrench(delivered_.x(), delivered_.y(), delivered_.z(), measured.heading);
 }
 
 } // namespace hullwave
