@@ -26,6 +26,8 @@ DiffractionForce::DiffractionForce(std::shared_ptr<const WaveField> waves, std::
     if (!transfer_[n].allFinite())
       throw Error("DiffractionForce: transfer entry " + std::to_string(n) + " is not finite");
   require(referencePoint_.allFinite(), "DiffractionForce: the reference point is not finite");
+  for (const WaveComponent& c : waves_->components())
+    waveVectors_.emplace_back(c.waveNumber * std::cos(c.direction), c.waveNumber * std::sin(c.direction));
 }
 
 void DiffractionForce::setRamp(double seconds) {
@@ -39,8 +41,8 @@ Vector6d DiffractionForce::bodyForce(double time, const Eigen::Vector2d& origin)
   ComplexVector6 sum = ComplexVector6::Zero();
   for (std::size_t n = 0; n < components.size(); ++n) {
     const WaveComponent& c = components[n];
-    const double kx = c.waveNumber * std::cos(c.direction), ky = c.waveNumber * std::sin(c.direction);
-    const double phase = c.omega * time - (kx * origin.x() + ky * origin.y()) - c.phase;
+    const Eigen::Vector2d& k = waveVectors_[n];
+    const double phase = c.omega * time - (k.x() * origin.x() + k.y() * origin.y()) - c.phase;
     sum += c.amplitude * std::complex<double>(std::cos(phase), std::sin(phase)) * transfer_[n];
   }
   return waveRampFactor(time, ramp_) * sum.real();

@@ -53,6 +53,7 @@ public:
 private:
   std::shared_ptr<const WaveField> waves_;
   std::vector<ComplexVector6> transfer_;
+  std::vector<Eigen::Vector2d> waveVectors_; ///< (k cos th, k sin th) per component, made once
   Eigen::Vector3d referencePoint_;
   double ramp_ = 0.0;
 };
