@@ -29,6 +29,14 @@ TriangleMesh loadHullMesh(const HullSpec& h) {
   return importHull(h.mesh, o);
 }
 
+/// The rigid-body mass matrix about G in body axes: diag(m, m, m) and the inertia tensor.
+Matrix6d rigidMassAboutCentreOfGravity(const MassProperties& mp) {
+  Matrix6d M = Matrix6d::Zero();
+  M.topLeftCorner<3, 3>() = mp.mass * Eigen::Matrix3d::Identity();
+  M.bottomRightCorner<3, 3>() = mp.inertia;
+  return M;
+}
+
 /// Linear drag of the DOFs without restoring (surge, sway, yaw): B_ii += rate (M_ii + A_ii).
 void addHorizontalDecay(const RadiationSpec& spec, const Matrix6d& rigidMass, RadiationCoefficients& r) {
   const int dofs[3] = {0, 1, 5};
@@ -42,9 +50,7 @@ void addHorizontalDecay(const RadiationSpec& spec, const Matrix6d& rigidMass, Ra
 /// of critical damping 2 zeta sqrt(C_ii (M_ii + A_ii)) with the hydrostatic restoring at rest.
 RadiationCoefficients radiationFromFractions(const RadiationSpec& spec, const MassProperties& mp,
                                              const FloatingEquilibrium& eq, double rho, double g) {
-  Matrix6d M = Matrix6d::Zero();
-  M.topLeftCorner<3, 3>() = mp.mass * Eigen::Matrix3d::Identity();
-  M.bottomRightCorner<3, 3>() = mp.inertia;
+  const Matrix6d M = rigidMassAboutCentreOfGravity(mp);
   RadiationCoefficients r;
   for (int i = 0; i < 6; ++i) r.addedMass(i, i) = spec.addedMassFraction[i] * M(i, i);
   Matrix6d C = Matrix6d::Zero();
@@ -95,9 +101,7 @@ ScenarioRadiation stripRadiation(const Scenario& sc, const TriangleMesh& mesh, c
   Vector6d steady = Vector6d::Zero();
   steady(0) = sc.ship.speed; // the linear perturbation about the steady course (CumminsRadiation.h)
   r.memory->setReferenceVelocity(steady);
-  Matrix6d M = Matrix6d::Zero();
-  M.topLeftCorner<3, 3>() = mp.mass * Eigen::Matrix3d::Identity();
-  M.bottomRightCorner<3, 3>() = mp.inertia;
+  const Matrix6d M = rigidMassAboutCentreOfGravity(mp);
   addHorizontalDecay(sc.radiation, M, r.coefficients);
   // The diffraction force of each wave component for the hull's heading (the components' headings
   // relative to the bow at the start), ramped in with the waves.
@@ -178,9 +182,7 @@ ScenarioSimulation::ScenarioSimulation(const Scenario& sc, double seaRecordLengt
     // viscous drag of surge, sway and yaw) is added as for the other models, except in surge under
     // way, where the calm-water resistance below is the surge drag.
     RadiationCoefficients r = model->radiationCoefficients(omegaRef);
-    Matrix6d M = Matrix6d::Zero();
-    M.topLeftCorner<3, 3>() = mp.mass * Eigen::Matrix3d::Identity();
-    M.bottomRightCorner<3, 3>() = mp.inertia;
+    const Matrix6d M = rigidMassAboutCentreOfGravity(mp);
     RadiationSpec decay = sc.radiation;
     if (sc.ship.speed > 0) decay.horizontalDecayRate[0] = 0.0;
     addHorizontalDecay(decay, M, r);
