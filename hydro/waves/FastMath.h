@@ -43,6 +43,19 @@
 namespace hullwave::fastmath {
 
 namespace detail {
+// std::bit_cast, forced inline. std::bit_cast itself is an ordinary function: GCC does not inline
+// it into a file compiled with other optimisation options (WaveField.cpp and
+// DecompositionTransferTable.cpp are compiled without trapping math), and a call in the loop
+// stops it from vectorising.
+template <class To, class From> HULLWAVE_FASTMATH_INLINE To bitCast(const From& from) {
+  static_assert(sizeof(To) == sizeof(From));
+#if defined(__GNUC__) || defined(__clang__)
+  return __builtin_bit_cast(To, from);
+#else
+  return std::bit_cast<To>(from);
+#endif
+}
+
 template <class T> struct Traits;
 template <> struct Traits<double> {
   using Bits = std::uint64_t;
@@ -118,14 +131,15 @@ template <class T, bool Fma = false> HULLWAVE_FASTMATH_INLINE T cosPolynomial(T 
 template <class T, bool Fma = false> HULLWAVE_FASTMATH_INLINE T cos(T x) {
   using Tr = detail::Traits<T>;
   using detail::madd;
+  using detail::bitCast;
   const T t = madd<Fma>(x, T(0.318309886183790671537767526745), Tr::kRoundMagic); // x/pi + magic
   const T n = t - Tr::kRoundMagic;
   const T r = madd<Fma>(-n, Tr::kPiLow, madd<Fma>(-n, Tr::kPiHigh, x));
   const T c = detail::cosPolynomial<T, Fma>(r);
   // (-1)^n: the low bit of t's mantissa is the parity of n; move it to the sign bit.
   using Bits = typename Tr::Bits;
-  const Bits parity = std::bit_cast<Bits>(t) << (sizeof(T) * 8 - 1);
-  return std::bit_cast<T>(std::bit_cast<Bits>(c) ^ parity);
+  const Bits parity = bitCast<Bits>(t) << (sizeof(T) * 8 - 1);
+  return bitCast<T>(bitCast<Bits>(c) ^ parity);
 }
 
 /// sin x = (-1)^n cos(x - (n + 1/2) pi), n nearest to x/pi - 1/2: the same reduction and
@@ -134,11 +148,12 @@ template <class T, bool Fma = false> HULLWAVE_FASTMATH_INLINE T sin(T x) {
   using Tr = detail::Traits<T>;
   using Bits = typename Tr::Bits;
   using detail::madd;
+  using detail::bitCast;
   const T t = madd<Fma>(x, T(0.318309886183790671537767526745), -T(0.5)) + Tr::kRoundMagic;
   const T n = (t - Tr::kRoundMagic) + T(0.5); // n + 1/2 has one more bit: n * kPiHigh stays exact
   const T r = madd<Fma>(-n, Tr::kPiLow, madd<Fma>(-n, Tr::kPiHigh, x));
-  const Bits parity = std::bit_cast<Bits>(t) << (sizeof(T) * 8 - 1);
-  return std::bit_cast<T>(std::bit_cast<Bits>(detail::cosPolynomial<T, Fma>(r)) ^ parity);
+  const Bits parity = bitCast<Bits>(t) << (sizeof(T) * 8 - 1);
+  return bitCast<T>(bitCast<Bits>(detail::cosPolynomial<T, Fma>(r)) ^ parity);
 }
 
 /// exp x, vectorisable, clamped to the normal range. exp(0) is exactly 1.
@@ -147,6 +162,7 @@ template <class T, bool Fma = false> HULLWAVE_FASTMATH_INLINE T exp(T x) {
   using Bits = typename Tr::Bits;
   using SignedBits = typename Tr::SignedBits;
   using detail::madd;
+  using detail::bitCast;
   x = x < Tr::kExpMin ? Tr::kExpMin : x;
   x = x > Tr::kExpMax ? Tr::kExpMax : x;
   const T t = madd<Fma>(x, T(1.44269504088896340735992468100), Tr::kRoundMagic); // x / ln 2 + magic
@@ -180,9 +196,9 @@ template <class T, bool Fma = false> HULLWAVE_FASTMATH_INLINE T exp(T x) {
   }
   // 2^n from its bit pattern: t - magic in integer arithmetic is n.
   const SignedBits ni =
-      static_cast<SignedBits>(std::bit_cast<Bits>(t) - std::bit_cast<Bits>(static_cast<T>(Tr::kRoundMagic)));
+      static_cast<SignedBits>(bitCast<Bits>(t) - bitCast<Bits>(static_cast<T>(Tr::kRoundMagic)));
   const Bits scaleBits = static_cast<Bits>(ni + Tr::kExponentBias) << Tr::kMantissaBits;
-  return e * std::bit_cast<T>(scaleBits);
+  return e * bitCast<T>(scaleBits);
 }
 
 } // namespace hullwave::fastmath
