@@ -130,8 +130,8 @@ template <class T, bool Fma = false> HULLWAVE_FASTMATH_INLINE T cosPolynomial(T 
 /// cos x, vectorisable. See the accuracy note at the top of this file.
 template <class T, bool Fma = false> HULLWAVE_FASTMATH_INLINE T cos(T x) {
   using Tr = detail::Traits<T>;
-  using detail::madd;
   using detail::bitCast;
+  using detail::madd;
   const T t = madd<Fma>(x, T(0.318309886183790671537767526745), Tr::kRoundMagic); // x/pi + magic
   const T n = t - Tr::kRoundMagic;
   const T r = madd<Fma>(-n, Tr::kPiLow, madd<Fma>(-n, Tr::kPiHigh, x));
@@ -147,8 +147,8 @@ template <class T, bool Fma = false> HULLWAVE_FASTMATH_INLINE T cos(T x) {
 template <class T, bool Fma = false> HULLWAVE_FASTMATH_INLINE T sin(T x) {
   using Tr = detail::Traits<T>;
   using Bits = typename Tr::Bits;
-  using detail::madd;
   using detail::bitCast;
+  using detail::madd;
   const T t = madd<Fma>(x, T(0.318309886183790671537767526745), -T(0.5)) + Tr::kRoundMagic;
   const T n = (t - Tr::kRoundMagic) + T(0.5); // n + 1/2 has one more bit: n * kPiHigh stays exact
   const T r = madd<Fma>(-n, Tr::kPiLow, madd<Fma>(-n, Tr::kPiHigh, x));
@@ -161,8 +161,8 @@ template <class T, bool Fma = false> HULLWAVE_FASTMATH_INLINE T exp(T x) {
   using Tr = detail::Traits<T>;
   using Bits = typename Tr::Bits;
   using SignedBits = typename Tr::SignedBits;
-  using detail::madd;
   using detail::bitCast;
+  using detail::madd;
   x = x < Tr::kExpMin ? Tr::kExpMin : x;
   x = x > Tr::kExpMax ? Tr::kExpMax : x;
   const T t = madd<Fma>(x, T(1.44269504088896340735992468100), Tr::kRoundMagic); // x / ln 2 + magic
@@ -195,8 +195,7 @@ template <class T, bool Fma = false> HULLWAVE_FASTMATH_INLINE T exp(T x) {
     e = madd<Fma>(e, r, T(1.0));
   }
   // 2^n from its bit pattern: t - magic in integer arithmetic is n.
-  const SignedBits ni =
-      static_cast<SignedBits>(bitCast<Bits>(t) - bitCast<Bits>(static_cast<T>(Tr::kRoundMagic)));
+  const SignedBits ni = static_cast<SignedBits>(bitCast<Bits>(t) - bitCast<Bits>(static_cast<T>(Tr::kRoundMagic)));
   const Bits scaleBits = static_cast<Bits>(ni + Tr::kExponentBias) << Tr::kMantissaBits;
   return e * bitCast<T>(scaleBits);
 }
