@@ -31,6 +31,16 @@
 #else
 #define HULLWAVE_STEP_INLINE inline
 #endif
+// The stencil pass reads a dozen of the step's arrays and writes the chunk's: more pointers than
+// GCC checks for overlap at run time before it vectorises a loop (its default is 10), so the loop
+// says that they do not overlap (the chunk is on the stack, the arrays are the table's).
+#if defined(__clang__)
+#define HULLWAVE_INDEPENDENT_ITERATIONS _Pragma("clang loop vectorize(assume_safety)")
+#elif defined(__GNUC__)
+#define HULLWAVE_INDEPENDENT_ITERATIONS _Pragma("GCC ivdep")
+#else
+#define HULLWAVE_INDEPENDENT_ITERATIONS
+#endif
 
 namespace hullwave {
 namespace {
@@ -91,7 +101,10 @@ struct StepView {
   const double *kx, *ky, *omega, *phase, *direction, *cosDirection, *sinDirection, *waveNumber, *headingNodes,
       *frequencyStart, *frequencyScale, *frequencyLast;
   const int* frequencyNodes;
-  const std::size_t* offset; // floats into values
+  // Where a component's heading rows and frequency rows start, in floats into values, and the
+  // length of one heading node's frequency rows (4 M floats): doubles, exact below 2^53, so that
+  // the stencil pass computes a stencil's offsets with its other vector arithmetic.
+  const double *headingOffset, *frequencyOffset, *frequencyStride;
   const float* values;
   std::size_t count;
 };
@@ -104,16 +117,26 @@ struct StepArgs {
 // before the turn) and the first w_e tap, each with its 4 weights (clampedStencil's, in doubles so
 // that the loop vectorises). With a single w_e node (M = 1) the frequency weights are 1, 0, 0, 0.
 constexpr std::size_t kChunk = 64;
+// The weights are kept in double (the baseline's sums) and in single precision (the AVX2 clone
+// interpolates the single-precision table in single precision).
 struct Chunk {
   double cosPhase[kChunk], sinPhase[kChunk];
-  double headingRow[kChunk], headingWeight[4][kChunk];
-  double frequencyTap[kChunk], frequencyWeight[4][kChunk];
+  double headingOffset[kChunk], headingWeight[4][kChunk];
+  double frequencyOffset[kChunk], frequencyWeight[4][kChunk];
+  float headingWeightSingle[4][kChunk], frequencyWeightSingle[4][kChunk];
 };
 HULLWAVE_STEP_INLINE void lagrangeWeights(double x, double (&w)[4][kChunk], std::size_t n) {
   const double a = x, b = x - 1.0, c = x - 2.0, d = x - 3.0;
   constexpr double kSixth = 1.0 / 6.0;
   w[0][n] = -b * c * d * kSixth, w[1][n] = a * c * d * 0.5, w[2][n] = -a * b * d * 0.5,
   w[3][n] = a * b * c * kSixth;
+}
+HULLWAVE_STEP_INLINE void singleWeights(Chunk& chunk, std::size_t count) {
+  for (std::size_t k = 0; k < 4; ++k)
+    for (std::size_t n = 0; n < count; ++n) {
+      chunk.headingWeightSingle[k][n] = float(chunk.headingWeight[k][n]);
+      chunk.frequencyWeightSingle[k][n] = float(chunk.frequencyWeight[k][n]);
+    }
 }
 HULLWAVE_STEP_INLINE void prepareChunk(const StepView& v, const StepArgs& p, std::size_t first, std::size_t count,
                                        Chunk& out) {
@@ -125,7 +148,11 @@ HULLWAVE_STEP_INLINE void prepareChunk(const StepView& v, const StepArgs& p, std
     out.cosPhase[n] = fastmath::cos(phase);
   }
   // Written with selects, not std::min and std::abs (calls, not inlined into the AVX2 clone), so
-  // that GCC vectorises the loop.
+  // that GCC vectorises the loop. Each select takes its bound when a comparison is false, as it is
+  // for NaN: a non-finite state (NaN or infinite heading, speed or frequency coordinate) gives a
+  // stencil inside the table, so that it reads there (and gives a non-finite load, which the hull
+  // reports) rather than outside it.
+  HULLWAVE_INDEPENDENT_ITERATIONS
   for (std::size_t n = 0; n < count; ++n) {
     const std::size_t c = first + n;
     // Heading: u = beta / (2 pi) N in [0, N).
@@ -133,7 +160,7 @@ HULLWAVE_STEP_INLINE void prepareChunk(const StepView& v, const StepArgs& p, std
     f -= std::floor(f);
     const double N = v.headingNodes[c], u = (f < 1.0 ? f : 0.0) * N;
     const double fu = std::floor(u), i = fu < N - 1.0 ? fu : N - 1.0;
-    out.headingRow[n] = i;
+    out.headingOffset[n] = v.headingOffset[c] + 8.0 * i;
     lagrangeWeights(u - i + 1.0, out.headingWeight, n);
     // w_e: its node coordinate clamped to [0, M - 1], the stencil one-sided at the ends.
     const double cosBeta = v.cosDirection[c] * p.cosHeading + v.sinDirection[c] * p.sinHeading;
@@ -147,15 +174,14 @@ HULLWAVE_STEP_INLINE void prepareChunk(const StepView& v, const StepArgs& p, std
     tap = (tap < last - 1.0 ? tap : last - 1.0) - 1.0;
     tap = tap < last - 3.0 ? tap : last - 3.0;
     tap = tap > 0.0 ? tap : 0.0;
-    out.frequencyTap[n] = tap;
+    out.frequencyOffset[n] = v.frequencyOffset[c] + v.frequencyStride[c] * i + 4.0 * tap;
     lagrangeWeights(uw - tap, out.frequencyWeight, n);
   }
 }
 
 // One component's rows: 4 heading rows of 8 floats (DOFs 0, 1, 3, 5), consecutive, and the first
-// tap of 4 frequency rows, 4 M floats apart, each of 4 taps of 4 floats (DOFs 2, 4). The indices
-// are clamped again as integers, so that a non-finite state reads inside the table (and gives a
-// non-finite load, which the hull reports) rather than outside it.
+// tap of 4 frequency rows, 4 M floats apart, each of 4 taps of 4 floats (DOFs 2, 4), where the
+// stencil pass put them (inside the table for any state).
 struct ComponentRows {
   const float* heading;
   const float* frequency;
@@ -164,13 +190,9 @@ struct ComponentRows {
 };
 HULLWAVE_STEP_INLINE ComponentRows componentRows(const StepView& v, std::size_t c, const Chunk& chunk,
                                                  std::size_t n) {
-  const int N = int(v.headingNodes[c]), M = v.frequencyNodes[c];
-  const int i = std::clamp(int(chunk.headingRow[n]), 0, N - 1);
-  const int tap = M == 1 ? 0 : std::clamp(int(chunk.frequencyTap[n]), 0, M - 4);
-  const std::size_t stride = 4 * std::size_t(M);
-  const float* rows = v.values + v.offset[c];
-  return {rows + 8 * std::size_t(i),
-          rows + 8 * std::size_t(N + 3) + stride * std::size_t(i) + 4 * std::size_t(tap), stride, M == 1};
+  const int M = v.frequencyNodes[c];
+  return {v.values + std::size_t(chunk.headingOffset[n]), v.values + std::size_t(chunk.frequencyOffset[n]),
+          4 * std::size_t(M), M == 1};
 }
 
 // The interpolated excitation of one component (scalar): h = DOFs 0, 1, 3, 5 and f = DOFs 2, 4, as
@@ -212,15 +234,18 @@ void stepBaseline(const StepView& v, const StepArgs& p, double* out) {
 }
 
 #if HULLWAVE_DECOMPOSITION_CLONES
-// The same with AVX2 + FMA: each row of floats is widened 4 at a time to a register of doubles
-// holding two complex values, and the real part of F e^{i phase} is accumulated as
-// F * (cos, -sin, cos, -sin), whose pairs are summed at the end.
+// The same with AVX2 + FMA: a component's interpolation is done in single precision, 8 floats (4
+// complex values) to a register, like the table it reads (the weights' and sums' rounding, about
+// 1e-7 of the amplitude, is far inside the 0.5 % contract), then widened to doubles, two complex
+// values to a register, and the real part of F e^{i phase} is accumulated over the components in
+// double as F * (cos, -sin, cos, -sin), whose pairs are summed at the end.
 __attribute__((target("avx2,fma"))) void stepAvx2Fma(const StepView& v, const StepArgs& p, double* out) {
   Chunk chunk;
   __m256d sum01 = _mm256_setzero_pd(), sum35 = _mm256_setzero_pd(), sum24 = _mm256_setzero_pd();
   for (std::size_t first = 0; first < v.count; first += kChunk) {
     const std::size_t count = std::min(kChunk, v.count - first);
     prepareChunk(v, p, first, count, chunk);
+    singleWeights(chunk, count);
     // The chunk's rows, prefetched: the components' loads are then in flight together.
     ComponentRows rows[kChunk];
     for (std::size_t n = 0; n < count; ++n) {
@@ -232,30 +257,36 @@ __attribute__((target("avx2,fma"))) void stepAvx2Fma(const StepView& v, const St
     }
     for (std::size_t n = 0; n < count; ++n) {
       const ComponentRows& r = rows[n];
-      __m256d h01, h35, f24;
+      // Heading DOFs: one register of 8 floats per heading row.
+      __m256 h = _mm256_setzero_ps();
+      for (std::size_t a = 0; a < 4; ++a)
+        h = _mm256_fmadd_ps(_mm256_broadcast_ss(&chunk.headingWeightSingle[a][n]),
+                            _mm256_loadu_ps(r.heading + 8 * a), h);
+      // Heave and pitch: a heading row's 4 taps are 2 registers (taps 0, 1 and 2, 3), weighted by
+      // (w0 x 4, w1 x 4) and (w2 x 4, w3 x 4); the two halves of the sum are added at the end.
+      __m128 f;
       if (r.singleFrequency) {
-        alignas(32) double h[8] = {}, f[4] = {};
-        interpolateComponent(r, chunk, n, h, f);
-        h01 = _mm256_load_pd(h), h35 = _mm256_load_pd(h + 4), f24 = _mm256_load_pd(f);
+        f = _mm_setzero_ps();
+        for (std::size_t a = 0; a < 4; ++a)
+          f = _mm_fmadd_ps(_mm_broadcast_ss(&chunk.headingWeightSingle[a][n]),
+                           _mm_loadu_ps(r.frequency + a * r.stride), f);
       } else {
-        h01 = _mm256_setzero_pd(), h35 = _mm256_setzero_pd(), f24 = _mm256_setzero_pd();
-        const __m256d w0 = _mm256_broadcast_sd(&chunk.frequencyWeight[0][n]),
-                      w1 = _mm256_broadcast_sd(&chunk.frequencyWeight[1][n]),
-                      w2 = _mm256_broadcast_sd(&chunk.frequencyWeight[2][n]),
-                      w3 = _mm256_broadcast_sd(&chunk.frequencyWeight[3][n]);
+        const float(&wf)[4][kChunk] = chunk.frequencyWeightSingle;
+        const __m256 w01 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_broadcast_ss(&wf[0][n])),
+                                                _mm_broadcast_ss(&wf[1][n]), 1);
+        const __m256 w23 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_broadcast_ss(&wf[2][n])),
+                                                _mm_broadcast_ss(&wf[3][n]), 1);
+        __m256 f8 = _mm256_setzero_ps();
         for (std::size_t a = 0; a < 4; ++a) {
-          const __m256d wa = _mm256_broadcast_sd(&chunk.headingWeight[a][n]);
-          const float* hr = r.heading + 8 * a;
-          h01 = _mm256_fmadd_pd(wa, _mm256_cvtps_pd(_mm_loadu_ps(hr)), h01);
-          h35 = _mm256_fmadd_pd(wa, _mm256_cvtps_pd(_mm_loadu_ps(hr + 4)), h35);
           const float* fr = r.frequency + a * r.stride;
-          __m256d row = _mm256_mul_pd(w0, _mm256_cvtps_pd(_mm_loadu_ps(fr)));
-          row = _mm256_fmadd_pd(w1, _mm256_cvtps_pd(_mm_loadu_ps(fr + 4)), row);
-          row = _mm256_fmadd_pd(w2, _mm256_cvtps_pd(_mm_loadu_ps(fr + 8)), row);
-          row = _mm256_fmadd_pd(w3, _mm256_cvtps_pd(_mm_loadu_ps(fr + 12)), row);
-          f24 = _mm256_fmadd_pd(wa, row, f24);
+          const __m256 row =
+              _mm256_fmadd_ps(w23, _mm256_loadu_ps(fr + 8), _mm256_mul_ps(w01, _mm256_loadu_ps(fr)));
+          f8 = _mm256_fmadd_ps(_mm256_broadcast_ss(&chunk.headingWeightSingle[a][n]), row, f8);
         }
+        f = _mm_add_ps(_mm256_castps256_ps128(f8), _mm256_extractf128_ps(f8, 1));
       }
+      const __m256d h01 = _mm256_cvtps_pd(_mm256_castps256_ps128(h)),
+                    h35 = _mm256_cvtps_pd(_mm256_extractf128_ps(h, 1)), f24 = _mm256_cvtps_pd(f);
       const double ce = chunk.cosPhase[n], se = chunk.sinPhase[n];
       const __m256d e = _mm256_setr_pd(ce, -se, ce, -se);
       sum01 = _mm256_fmadd_pd(h01, e, sum01);
@@ -410,7 +441,10 @@ void DecompositionTransferTable::buildPhysicalStep() {
     p.frequencyScale.push_back(c.frequencyNodes > 1 ? 1.0 / c.frequencyStep : 0.0);
     p.frequencyNodes.push_back(c.frequencyNodes);
     p.frequencyLast.push_back(double(c.frequencyNodes - 1));
-    p.offset.push_back(2 * c.offset);
+    const double floats = 2.0 * double(c.offset); // values_ holds complex floats
+    p.headingOffset.push_back(floats);
+    p.frequencyOffset.push_back(floats + 8.0 * (c.headingNodes + 3));
+    p.frequencyStride.push_back(4.0 * c.frequencyNodes);
   }
 }
 
@@ -466,7 +500,9 @@ Vector6d DecompositionTransferTable::physicalExcitation(const Eigen::Vector2d& p
                       p.frequencyScale.data(),
                       p.frequencyLast.data(),
                       p.frequencyNodes.data(),
-                      p.offset.data(),
+                      p.headingOffset.data(),
+                      p.frequencyOffset.data(),
+                      p.frequencyStride.data(),
                       reinterpret_cast<const float*>(values_.data()),
                       p.kx.size()};
   Vector6d out;

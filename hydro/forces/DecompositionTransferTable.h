@@ -112,7 +112,8 @@ private:
     std::vector<double> frequencyStart, frequencyScale; // w_e node coordinate (w_e - start) * scale
     std::vector<double> frequencyLast;                  // M - 1
     std::vector<int> frequencyNodes;                    // M
-    std::vector<std::size_t> offset;                    // into values_, in floats
+    std::vector<double> headingOffset, frequencyOffset; // into values_, in floats
+    std::vector<double> frequencyStride;                // 4 M floats
   };
   PhysicalStep step_;
 };
