@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 // The head/transverse decomposition load alone (issue 18): HeadTransverseDecompositionLoad::compute
 // for the 70 m vessel of HullStep (same mesh, mass and sea: short-crested JONSWAP, Hs 2.5 m, Tp 8 s,
-// ITTC spreading), at 2 m/s, heading changing a little every step.
+// ITTC spreading), at 2 m/s ahead, heading changing a little every step (the velocity turns with
+// the hull: a velocity fixed in the world while the hull turned made the forward speed sweep
+// +-2 m/s and rebuild the table every half turn, which the step's time then mostly measured).
 // DecompositionStep/<components>: tabulated (the default; the table is built before timing, its
 // build is DecompositionTableBuild). DecompositionStepSeed: the literal variant, tabulated.
 // DecompositionStepDirect: the direct strip integration every step (the reference).
@@ -53,6 +55,7 @@ void step(benchmark::State& state, DecompositionVariant variant, DecompositionEv
   for (auto _ : state) {
     s.state.time = (t += 0.01);
     s.state.pose.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(0.01 * t, Eigen::Vector3d::UnitZ())) * rest;
+    s.state.linearVelocity = s.state.pose.rotation * Eigen::Vector3d(2.0, 0.0, 0.0);
     benchmark::DoNotOptimize(load.compute(s.state, 0.01).force.z());
   }
   state.counters["ns_per_component"] = benchmark::Counter(
