@@ -33,10 +33,9 @@
 #endif
 // The stencil pass reads a dozen of the step's arrays and writes the chunk's: more pointers than
 // GCC checks for overlap at run time before it vectorises a loop (its default is 10), so the loop
-// says that they do not overlap (the chunk is on the stack, the arrays are the table's).
-#if defined(__clang__)
-#define HULLWAVE_INDEPENDENT_ITERATIONS _Pragma("clang loop vectorize(assume_safety)")
-#elif defined(__GNUC__)
+// says that they do not overlap (the chunk is on the stack, the arrays are the table's). Not for
+// clang: its vectorize(assume_safety) warns where it cannot vectorise, as under the sanitizers.
+#if defined(__GNUC__) && !defined(__clang__)
 #define HULLWAVE_INDEPENDENT_ITERATIONS _Pragma("GCC ivdep")
 #else
 #define HULLWAVE_INDEPENDENT_ITERATIONS
