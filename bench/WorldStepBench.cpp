@@ -15,9 +15,14 @@
 // HydroAction::setThreadCount(threads); the CPU column is the whole process's.
 // WorldStepAdvised/<hulls>/<triangles>/<components>: HydroAction::stepWorld(1/60), the C API's
 // hw_world_step: the same plus the time-step advice (one pass over each hull's vertices).
+// WorldStepDecomposition/<hulls>/<triangles>/<components>: the same world with every hull in the
+// head/transverse decomposition (ForceModelSwitch, as hw_hull_set_force_model: 40 strips, its
+// radiation at the sea's peak frequency; one model shared by the identical hulls, a table each,
+// built by a step before the timing), the distant ships of issue 18.
 // Counter us_per_hull: the iteration time divided by the number of hulls. WorldStep is timed like
 // HullStep (CPU time of the benchmark's thread decides the iteration count); WorldStepThreads uses
 // wall-clock time, the figure that matters when other threads work.
+#include "hydro/forces/ForceModelSwitch.h"
 #include "hydro/hydrostatics/HullHydrostatics.h"
 #include "hydro/waves/SeaState.h"
 #include "meshes/generators/ShipHulls.h"
@@ -58,7 +63,9 @@ struct World {
   std::vector<bullet::HullRigidBody> bodies;
   bullet::DynamicsWorld dynamics;
 
-  World(int hulls, int triangles, int components)
+  std::vector<std::unique_ptr<ForceModelSwitch>> switches;
+
+  World(int hulls, int triangles, int components, bool decomposition = false)
       : dynamics(std::make_shared<const WaveField>(seaWithComponents(components))) {
     const TriangleMesh mesh = vesselWithTriangles(triangles);
     HullHydrostatics hydrostatics(mesh);
@@ -81,12 +88,27 @@ struct World {
       dynamics.world.addRigidBody(bodies.back().body.get());
       dynamics.water.addHull(bodies.back().body.get(), mesh, mp, radiation);
     }
+    if (decomposition) useDecomposition(mesh, mp, atDraft);
+  }
+
+  void useDecomposition(const TriangleMesh& mesh, const MassProperties& mp, const Pose& atDraft) {
+    const auto model =
+        std::make_shared<const HeadTransverseDecomposition>(decompositionHull(mesh, mp, atDraft, 40));
+    const double peakFrequency = 2.0 * 3.141592653589793 / 8.0;
+    for (std::size_t i = 0; i < dynamics.water.hullCount(); ++i) {
+      auto load = std::make_shared<HeadTransverseDecompositionLoad>(model, dynamics.water.sea().field());
+      switches.push_back(std::make_unique<ForceModelSwitch>(dynamics.water.hull(i).hydrodynamics(), load,
+                                                            model->radiationCoefficients(peakFrequency)));
+      switches.back()->use(ForceModel::Decomposition);
+    }
+    const btScalar h = btScalar(1.0 / 60.0);
+    dynamics.world.stepSimulation(h, 1, h); // builds each hull's table
   }
 };
 
-void worldStep(benchmark::State& state, unsigned threads, bool advised = false) {
+void worldStep(benchmark::State& state, unsigned threads, bool advised = false, bool decomposition = false) {
   const int hulls = int(state.range(0));
-  World w(hulls, int(state.range(1)), int(state.range(2)));
+  World w(hulls, int(state.range(1)), int(state.range(2)), decomposition);
   w.dynamics.water.setThreadCount(threads);
   const btScalar h = btScalar(1.0 / 60.0);
   long subSteps = 0;
@@ -112,6 +134,9 @@ void WorldStepThreads(benchmark::State& state) {
 void WorldStepAdvised(benchmark::State& state) {
   worldStep(state, 1, true);
 }
+void WorldStepDecomposition(benchmark::State& state) {
+  worldStep(state, 1, false, true);
+}
 
 BENCHMARK(WorldStep)->ArgsProduct({{1}, {1000, 5000, 20000}, {0, 128}})->Unit(benchmark::kMicrosecond);
 // 100 hulls: 100 HullSteps per iteration (tens of ms); a few iterations suffice.
@@ -127,6 +152,8 @@ BENCHMARK(WorldStepThreads)
     ->Unit(benchmark::kMicrosecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
+// 10 hulls: each builds its own table (0.5 s, 16 MB) before the timing.
+BENCHMARK(WorldStepDecomposition)->Args({10, 5000, 128})->Iterations(2000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(WorldStepAdvised)->ArgsProduct({{1}, {5000}, {0, 128}})->Unit(benchmark::kMicrosecond);
 
 } // namespace
