@@ -5,18 +5,10 @@
 # command-line front end) is compiled at -O1. Its own code parses options and checks results; the
 # physics it runs lives in the libraries, which keep the build type's optimisation. Header-only
 # option parsing (CLI11) and GoogleTest cost most of these files' compile time at -O2/-O3 and buy
-# nothing at run time. In a sanitizer build they are compiled at -O0: clang then spends about 40 %
-# less on a test file (23 s against 14 s for one of the largest), and ASan and UBSan check
-# unoptimised code as well as optimised; GCC gains nothing below -O1 on them (its time is the
-# front end's). HULLWAVE_OPTIMIZE_DRIVERS=ON compiles them like the libraries.
-option(HULLWAVE_OPTIMIZE_DRIVERS "Compile test programs and the CLI front end at the build type's optimisation (default: -O1, -O0 with sanitizers)" OFF)
+# nothing at run time. HULLWAVE_OPTIMIZE_DRIVERS=ON compiles them like the libraries.
+option(HULLWAVE_OPTIMIZE_DRIVERS "Compile test programs and the CLI front end at the build type's optimisation (default: -O1)" OFF)
 function(hullwave_driver_optimization target)
-  if(HULLWAVE_OPTIMIZE_DRIVERS)
-    return()
-  endif()
-  if(HULLWAVE_SANITIZE)
-    target_compile_options(${target} PRIVATE $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O0>)
-  else()
+  if(NOT HULLWAVE_OPTIMIZE_DRIVERS)
     target_compile_options(${target} PRIVATE $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O1>)
   endif()
 endfunction()
