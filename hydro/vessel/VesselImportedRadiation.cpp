@@ -7,13 +7,19 @@
 #include "hydro/seakeeping/NemohResults.h"
 #include "hydro/seakeeping/RetardationFunction.h"
 #include "hydro/seakeeping/StateSpaceRadiation.h"
+#include "hydro/waves/Dispersion.h"
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <sstream>
 
 namespace hullwave::vessel {
 namespace {
+
+// A speed threshold (m/s) no hull reaches: for a load whose transfer does not depend on speed.
+constexpr double kNoSpeedDependence = 1e9;
 
 std::string show(double v) {
   std::ostringstream o;
@@ -152,6 +158,47 @@ ComplexVector6d linearFroudeKrylov(const TriangleMesh& mesh, const MassPropertie
   return x;
 }
 
+bool coversEveryHeading(const WamitWaveTable& table, const std::string& where) {
+  if (table.periods.empty() || table.headings.empty()) return false;
+  // The covered headings are an interval, turned by full circles and mirrored: its gaps straddle
+  // 0 or 180 deg, so whole degrees find any.
+  const double omega = 2.0 * kPi / table.periods.front();
+  try {
+    for (int degrees = -180; degrees <= 180; ++degrees) interpolateExcitation(table, omega, degrees, where);
+  } catch (const Error&) {
+    return false;
+  }
+  return true;
+}
+
+DiffractionTransferFunction importedDiffractionFunction(const WamitWaveTable& table, const TriangleMesh& mesh,
+                                                        const MassProperties& mp, const Pose& rest,
+                                                        const Eigen::Vector3d& origin,
+                                                        const WaveFieldSettings& waveSettings,
+                                                        const std::string& where) {
+  // X - X_FK of each (frequency, relative heading) met, kept: a hull that yaws about its course
+  // meets the same headings of the 1-deg grid again, and X_FK is a pressure integration over the
+  // mesh. The function is shared by the copies of the load, so the memo is locked.
+  struct Memo {
+    std::mutex mutex;
+    std::map<std::pair<double, double>, ComplexVector6d> values;
+  };
+  auto memo = std::make_shared<Memo>();
+  return [table, mesh, mp, rest, origin, waveSettings, where, memo](double omega, double relativeHeading, double) {
+    const std::pair<double, double> at{omega, relativeHeading};
+    {
+      const std::lock_guard<std::mutex> lock(memo->mutex);
+      if (const auto found = memo->values.find(at); found != memo->values.end()) return found->second;
+    }
+    const double degrees = std::remainder(relativeHeading, 2 * kPi) * 180.0 / kPi;
+    const double k = waveNumber(omega, waveSettings.depth, waveSettings.gravity);
+    const ComplexVector6d x = interpolateExcitation(table, omega, degrees, where) -
+                              linearFroudeKrylov(mesh, mp, rest, origin, omega, k, relativeHeading, waveSettings);
+    const std::lock_guard<std::mutex> lock(memo->mutex);
+    return memo->values.emplace(at, x).first->second;
+  };
+}
+
 VesselRadiation importedRadiation(const VesselSettings& sc, const TriangleMesh& mesh, const MassProperties& mp,
                                   const FloatingEquilibrium& eq, const VesselSea& sea) {
   const WaveFieldSettings& ws = sea.waves->settings();
@@ -187,8 +234,18 @@ VesselRadiation importedRadiation(const VesselSettings& sc, const TriangleMesh& 
   r.memory->setReferenceVelocity(steady);
   addHorizontalDecay(sc.radiation, rigidMassAboutCentreOfGravity(mp), r.coefficients);
   const auto& waves = sea.waves;
-  if (sc.radiation.imported.excitation && !waves->components().empty()) {
-    const std::string where = key(sc, "path") + run.excitationFile + ": ";
+  if (!sc.radiation.imported.excitation) return r;
+  const std::string where = key(sc, "path") + run.excitationFile + ": ";
+  if (coversEveryHeading(run.excitation, where)) {
+    // The excitation follows the hull's heading and the sea (DiffractionForce.h), built in calm
+    // water too. The run is at zero speed, so the speed never asks for a new table.
+    DiffractionTracking tracking;
+    tracking.speedThreshold = kNoSpeedDependence;
+    r.diffraction = std::make_shared<DiffractionForce>(
+        waves, importedDiffractionFunction(run.excitation, mesh, mp, eq.pose, O, ws, where), sc.ship.heading, 0.0,
+        O, tracking);
+  } else if (!waves->components().empty()) {
+    // Headings the run lacks (and their mirror images): the table of the start heading, kept.
     std::vector<ComplexVector6d> transfer;
     for (const WaveComponent& c : waves->components()) {
       const double relative = c.direction - sc.ship.heading;
@@ -197,8 +254,8 @@ VesselRadiation importedRadiation(const VesselSettings& sc, const TriangleMesh& 
       transfer.push_back(x - linearFroudeKrylov(mesh, mp, eq.pose, O, c.omega, c.waveNumber, relative, ws));
     }
     r.diffraction = std::make_shared<DiffractionForce>(waves, std::move(transfer), O);
-    r.diffraction->setRamp(sea.ramp);
   }
+  if (r.diffraction) r.diffraction->setRamp(sea.ramp);
   return r;
 }
 

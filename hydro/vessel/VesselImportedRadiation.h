@@ -9,8 +9,12 @@
 //   strip theory.
 // - Excitation: the first-order exciting force X(w, beta) of the run (.3 / ExcitationForce.tec, per
 //   unit wave amplitude, phase relative to the crest at O) of every wave component at its heading
-//   relative to the bow at the start, less the linear Froude-Krylov part X_FK the pressure model
-//   already integrates, as a DiffractionForce (DiffractionForce.h):
+//   relative to the bow, less the linear Froude-Krylov part X_FK the pressure model already
+//   integrates, as a DiffractionForce (DiffractionForce.h) that follows the hull's heading (its
+//   table made again when the heading turns by more than 1 deg, on a 1-deg grid) and the sea. A run
+//   whose headings and their mirror images do not cover the circle keeps the table of the start
+//   heading (it cannot follow a turn; its headings outside the run would be errors in the step).
+//   The run is at zero speed: the excitation does not change with the hull's speed.
 //     F(t) = Re sum_n a_n (X(w_n, beta_n) - X_FK(w_n, beta_n)) exp(i (w_n t - k_n . x_O - eps_n)).
 //   X_FK is the pressure model's own linearisation at the upright rest pose (central differences
 //   in the wave amplitude at two phases), so that the pressure model plus this load is the run's X
@@ -55,6 +59,19 @@ ComplexVector6d interpolateExcitation(const WamitWaveTable& table, double omega,
 ComplexVector6d linearFroudeKrylov(const TriangleMesh& mesh, const MassProperties& mp, const Pose& rest,
                                    const Eigen::Vector3d& origin, double omega, double waveNumber, double heading,
                                    const WaveFieldSettings& waveSettings);
+
+/// Whether the table's headings, turned by full circles and mirrored, cover every heading
+/// (interpolateExcitation succeeds from -180 to 180 deg).
+bool coversEveryHeading(const WamitWaveTable& table, const std::string& where);
+
+/// X - X_FK as a DiffractionTransferFunction of (w, relative heading, speed: ignored), each value
+/// computed once and kept. Errors of interpolateExcitation (prefixed by `where`) are thrown from
+/// the call.
+DiffractionTransferFunction importedDiffractionFunction(const WamitWaveTable& table, const TriangleMesh& mesh,
+                                                        const MassProperties& mp, const Pose& rest,
+                                                        const Eigen::Vector3d& origin,
+                                                        const WaveFieldSettings& waveSettings,
+                                                        const std::string& where);
 
 /// The vessel's radiation from the run (see the top of this file).
 VesselRadiation importedRadiation(const VesselSettings& settings, const TriangleMesh& mesh,

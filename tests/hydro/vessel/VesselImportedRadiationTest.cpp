@@ -201,5 +201,61 @@ TEST(VesselImportedRadiation, NemohRunsExcitationIsConjugatedToTheVesselsTimeCon
   EXPECT_NE(e.find("box: radiation.nemoh.path: "), std::string::npos) << e;
 }
 
+// The excitation follows the hull's heading (issue 12, item 3): the box run's headings 0, 90 and
+// 180 deg, mirrored, cover the circle. A vessel built at heading 0 and turned by 40 deg rebuilds
+// its table for 40 deg, and its load then equals that of a vessel built at 40 deg, at the same
+// state, within 1e-9 of the load (the same arithmetic on the same relative headings; only the
+// order of the memoised values differs). The load is not zero (the comparison means something),
+// and the table of 0 deg differs from it by more than 5 %.
+TEST(VesselImportedRadiation, ExcitationFollowsTheHullsHeading) {
+  TempRun run("heading");
+  writeBoxRun(run);
+  const VesselSea waves = sea(8.0, 150.0);
+  VesselSettings turned = boxBarge(run), built = boxBarge(run);
+  built.ship.heading = degToRad(40.0);
+  Vessel a(turned, waves), b(built, waves);
+  auto& da = dynamic_cast<DiffractionForce&>(*a.loads()[1]);
+  auto& db = dynamic_cast<DiffractionForce&>(*b.loads()[1]);
+  RigidBodyState s;
+  s.centreOfGravity = a.massProperties().centreOfGravity;
+  s.pose.rotation =
+      Eigen::Quaterniond(Eigen::AngleAxisd(degToRad(40.0), Eigen::Vector3d::UnitZ())) * a.start().rotation;
+  s.pose.position = a.start().toWorld(s.centreOfGravity) - s.pose.rotation * s.centreOfGravity;
+  s.time = 3.0;
+  const Sea sharedSea(waves.waves);
+  const Wrench before = da.compute(s, 0.05); // the table of 0 deg, kept: compute() does not follow
+  const Wrench fa = da.computeInSea(s, StepContext{sharedSea, 0.05});
+  const Wrench fb = db.computeInSea(s, StepContext{sharedSea, 0.05});
+  EXPECT_EQ(da.tableBuilds(), 2u);
+  EXPECT_NEAR(da.tableHeading(), degToRad(40.0), 1e-12);
+  const double size = fb.force.norm() + fb.moment.norm() / 30.0;
+  ASSERT_GT(fb.force.norm(), 1.0);
+  EXPECT_LT((fa.force - fb.force).norm() + (fa.moment - fb.moment).norm() / 30.0, 1e-9 * size);
+  EXPECT_GT((before.force - fb.force).norm() + (before.moment - fb.moment).norm() / 30.0, 0.05 * size);
+}
+
+// A run whose headings do not cover the circle (0 and 90 deg: with their mirror images, -90 to 90)
+// keeps the table of the start heading: a turn does not rebuild it.
+TEST(VesselImportedRadiation, ARunOfTooFewHeadingsKeepsTheStartHeadingsTable) {
+  TempRun run("few_headings");
+  writeBoxRun(run);
+  std::string three;
+  for (double T : {4.0, 6.0, 8.0, 10.0, 14.0, 20.0})
+    for (double beta : {0.0, 90.0})
+      three += std::to_string(T) + " " + std::to_string(beta) + " 3 250.0 10.0 246.2 43.4\n";
+  run.write(".3", three);
+  Vessel v(boxBarge(run), sea(8.0, 30.0));
+  auto& d = dynamic_cast<DiffractionForce&>(*v.loads()[1]);
+  RigidBodyState s;
+  s.centreOfGravity = v.massProperties().centreOfGravity;
+  s.pose.rotation =
+      Eigen::Quaterniond(Eigen::AngleAxisd(degToRad(20.0), Eigen::Vector3d::UnitZ())) * v.start().rotation;
+  s.pose.position = v.start().toWorld(s.centreOfGravity) - s.pose.rotation * s.centreOfGravity;
+  const Sea sharedSea(v.sea().waves);
+  d.computeInSea(s, StepContext{sharedSea, 0.05});
+  EXPECT_EQ(d.tableBuilds(), 1u);
+  EXPECT_NEAR(d.tableHeading(), 0.0, 1e-12);
+}
+
 } // namespace
 } // namespace hullwave::vessel
