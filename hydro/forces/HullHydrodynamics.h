@@ -68,6 +68,9 @@ public:
   const AttitudeDependentRadiation* attitudeRadiation() const { return attitude_.get(); }
   /// The coefficients (body axes) the last compute() used.
   const RadiationCoefficients& currentRadiation() const { return attitude_ ? current_ : radiation_; }
+  /// The axes the damping matrix of the step acts in (to the hydro frame): the water's axes for
+  /// constant coefficients, body axes for the attitude-dependent table (see compute()).
+  Eigen::Matrix3d dampingAxes(const Eigen::Quaterniond& bodyToWorld) const;
   /// Adds the added mass's Coriolis-centripetal force and Munk moment (AddedMassCoriolis.h),
   /// explicitly, from the step's added mass and the state's velocity (default off).
   void setAddedMassCoriolis(bool on) { coriolis_ = on; }

@@ -148,9 +148,9 @@ def test_the_environment_has_gymnasiums_shapes_and_ends_on_capsize():
     while not (terminated or truncated):
         obs, reward, terminated, truncated, info = env.step(np.zeros(3))
         steps += 1
-    # The demo capsizes at 16.7 s without help (README), long before its 40 s end.
+    # The demo capsizes at 14.9 s without help (README), long before its 40 s end.
     assert terminated and not truncated
-    assert 10.0 < info["time_s"] < 25.0
+    assert 10.0 < info["time_s"] < 20.0
 
 
 def test_step_into_a_preallocated_observation_gives_the_same_bits():

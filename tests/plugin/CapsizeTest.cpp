@@ -102,13 +102,17 @@ TEST(Capsize, InvertedHullFloatsUpsideDownInWaves) {
 }
 
 TEST(Capsize, LowGmHullInSteepBeamSeasCapsizesAboveAWaveHeight) {
-  // A 10 x 4 x 3 m box at T = 1 m with KG = 1.7 m: GM = 0.5 + 16/12 - 1.7 = 0.133 m, a low but
-  // positive metacentric height; roll period 2 pi sqrt(I44 / (rho g V GM)) with k_xx = 0.4 B is
-  // 8.8 s. Regular beam waves of that period (126 m long) drive it at resonance; the resonant roll
-  // amplitude grows with the wave slope k H / 2, about (k H / 2) / (2 zeta) for small angles, and
-  // the box's range of stability ends where its deck edge is deep under water. Below some wave
-  // height it rolls and survives; above it, it capsizes, and it does so for every higher wave.
-  const double L = 10, B = 4, D = 3, T = 1, KG = 1.7;
+  // A 10 x 4 x 1.6 m box at T = 1 m (0.6 m of freeboard) with KG = 1.7 m: GM = 0.5 + 16/12 - 1.7 =
+  // 0.133 m, a low but positive metacentric height, and a range of stability that ends at 31 deg
+  // (its GZ curve), soon after the deck edge goes under at 17 deg; roll period
+  // 2 pi sqrt(I44 / (rho g V GM)) with k_xx = 0.4 B is 8.8 s. Regular beam waves of that period
+  // (126 m long) drive it at resonance; the resonant roll amplitude grows with the wave slope
+  // k H / 2, about (k H / 2) / (2 zeta) for small angles. Below some wave height it rolls and
+  // survives; above it, it capsizes, and it does so for every higher wave.
+  // (With 3 m of depth, a 75 deg range, it survived every height up to the 16 m below, its peak
+  // heel 45 deg: the damping acts in the water's axes, HullHydrodynamics::dampingAxes. Before, in
+  // body axes, the heeled hull's heave damping also damped its sway, and that hull capsized.)
+  const double L = 10, B = 4, D = 1.6, T = 1, KG = 1.7;
   const double mass = rho * L * B * T;
   const auto mp = MassProperties::fromRadiiOfGyration(mass, {0, 0, KG}, {0.4 * B, 0.25 * L, 0.25 * L});
   const double GM = T / 2 + B * B / (12 * T) - KG;
@@ -144,8 +148,8 @@ TEST(Capsize, LowGmHullInSteepBeamSeasCapsizesAboveAWaveHeight) {
   // Small waves: it survives with moderate roll.
   EXPECT_FALSE(capsized[0]) << maxHeel[0];
   EXPECT_LT(maxHeel[0], 30.0);
-  // The steepest waves (H = 16 m, H / lambda = 1/7.9, near the breaking limit) capsize it; 10 m
-  // (measured peak heel 49 deg, below the 75 deg vanishing angle) does not.
+  // The steepest waves (H = 16 m, H / lambda = 1/7.9, near the breaking limit) capsize it (so do
+  // 2 m and every height above, measured; 0.5 and 1 m roll it to 9.7 and 14.5 deg).
   EXPECT_TRUE(capsized.back()) << maxHeel.back();
   // Monotone: once a wave height capsizes it, every higher one does.
   for (std::size_t i = 1; i < capsized.size(); ++i) EXPECT_TRUE(!capsized[i - 1] || capsized[i]);
