@@ -201,6 +201,16 @@ TEST(VesselImportedRadiation, NemohRunsExcitationIsConjugatedToTheVesselsTimeCon
   EXPECT_NE(e.find("box: radiation.nemoh.path: "), std::string::npos) << e;
 }
 
+// The vessel at its start pose turned about the vertical through G by `degrees`, at rest.
+RigidBodyState turnedAtRest(const Vessel& v, double degrees) {
+  RigidBodyState s;
+  s.centreOfGravity = v.massProperties().centreOfGravity;
+  s.pose.rotation =
+      Eigen::Quaterniond(Eigen::AngleAxisd(degToRad(degrees), Eigen::Vector3d::UnitZ())) * v.start().rotation;
+  s.pose.position = v.start().toWorld(s.centreOfGravity) - s.pose.rotation * s.centreOfGravity;
+  return s;
+}
+
 // The excitation follows the hull's heading (issue 12, item 3): the box run's headings 0, 90 and
 // 180 deg, mirrored, cover the circle. A vessel built at heading 0 and turned by 40 deg rebuilds
 // its table for 40 deg, and its load then equals that of a vessel built at 40 deg, at the same
@@ -216,11 +226,7 @@ TEST(VesselImportedRadiation, ExcitationFollowsTheHullsHeading) {
   Vessel a(turned, waves), b(built, waves);
   auto& da = dynamic_cast<DiffractionForce&>(*a.loads()[1]);
   auto& db = dynamic_cast<DiffractionForce&>(*b.loads()[1]);
-  RigidBodyState s;
-  s.centreOfGravity = a.massProperties().centreOfGravity;
-  s.pose.rotation =
-      Eigen::Quaterniond(Eigen::AngleAxisd(degToRad(40.0), Eigen::Vector3d::UnitZ())) * a.start().rotation;
-  s.pose.position = a.start().toWorld(s.centreOfGravity) - s.pose.rotation * s.centreOfGravity;
+  RigidBodyState s = turnedAtRest(a, 40.0);
   s.time = 3.0;
   const Sea sharedSea(waves.waves);
   const Wrench before = da.compute(s, 0.05); // the table of 0 deg, kept: compute() does not follow
@@ -246,11 +252,7 @@ TEST(VesselImportedRadiation, ARunOfTooFewHeadingsKeepsTheStartHeadingsTable) {
   run.write(".3", three);
   Vessel v(boxBarge(run), sea(8.0, 30.0));
   auto& d = dynamic_cast<DiffractionForce&>(*v.loads()[1]);
-  RigidBodyState s;
-  s.centreOfGravity = v.massProperties().centreOfGravity;
-  s.pose.rotation =
-      Eigen::Quaterniond(Eigen::AngleAxisd(degToRad(20.0), Eigen::Vector3d::UnitZ())) * v.start().rotation;
-  s.pose.position = v.start().toWorld(s.centreOfGravity) - s.pose.rotation * s.centreOfGravity;
+  const RigidBodyState s = turnedAtRest(v, 20.0);
   const Sea sharedSea(v.sea().waves);
   d.computeInSea(s, StepContext{sharedSea, 0.05});
   EXPECT_EQ(d.tableBuilds(), 1u);
