@@ -252,6 +252,46 @@ TEST(AttitudeDependentRadiation, HalfEmergedBoxHasHalfTheCoefficients) {
   EXPECT_NEAR(hydro.compute(s, {0, 0, -kG}, 0.01).immersion, 1.0, 1e-9);
 }
 
+// Constant coefficients act in the water's axes (HullHydrodynamics::dampingAxes): the body's turned
+// back about x by the heel. A box heeled 30 deg, with its heading turned 40 deg, moving straight up
+// meets the heave damping B33 straight down and no horizontal force (in the rolled body axes it
+// would have met (B33 - B22) sin 30 cos 30 sideways); moving sideways across its heading it meets
+// B22 alone, and rolling about its horizontal heading axis B44 alone. Pitch is not turned back:
+// trimmed 10 deg, the upward motion meets a fore-and-aft force B33 sin 10 cos 10 as in body axes
+// (B11 = 0 here). Exact to rounding (1e-9 of B33).
+TEST(AttitudeDependentRadiation, ConstantDampingActsInTheWatersAxes) {
+  const double L = 40.0, B = 10.0, D = 6.0, T = 2.0;
+  const TriangleMesh box = meshgen::boxBarge(L, B, D, 2);
+  const MassProperties mp = MassProperties::fromRadiiOfGyration(kRho * L * B * T, {0, 0, 2.5}, {3.5, 10, 10});
+  RadiationCoefficients r;
+  const double b22 = 1e5, b33 = 1e6, b44 = 3e7;
+  r.damping(1, 1) = b22, r.damping(2, 2) = b33, r.damping(3, 3) = b44;
+  HullHydrodynamics hydro(box, mp, std::make_shared<const WaveField>(WaveField::calm()), r);
+  RigidBodyState s;
+  s.pose.position = {0, 0, -T};
+  s.centreOfGravity = mp.centreOfGravity;
+  const double yaw = degToRad(40.0), roll = degToRad(30.0);
+  s.pose.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())) * heel(roll);
+  const Matrix6d Dw = hydro.compute(s, {0, 0, -kG}, 0.01).damping;
+  const auto along = [](const Eigen::Vector3d& force, const Eigen::Vector3d& moment) {
+    Vector6d v;
+    v << force, moment;
+    return v;
+  };
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ(), across(-std::sin(yaw), std::cos(yaw), 0.0),
+                        ahead(std::cos(yaw), std::sin(yaw), 0.0);
+  EXPECT_LT((Dw * along(up, {0, 0, 0}) - along(b33 * up, {0, 0, 0})).norm(), 1e-9 * b33);
+  EXPECT_LT((Dw * along(across, {0, 0, 0}) - along(b22 * across, {0, 0, 0})).norm(), 1e-9 * b33);
+  EXPECT_LT((Dw * along({0, 0, 0}, ahead) - along({0, 0, 0}, b44 * ahead)).norm(), 1e-9 * b44);
+  EXPECT_GT(Dw.norm(), b44);
+  const double trim = degToRad(10.0);
+  s.pose.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(trim, Eigen::Vector3d::UnitY()));
+  const Matrix6d Dt = hydro.compute(s, {0, 0, -kG}, 0.01).damping;
+  const Vector6d f = Dt * along(up, {0, 0, 0});
+  EXPECT_NEAR(std::abs(f.x()), b33 * std::sin(trim) * std::cos(trim), 1e-9 * b33);
+  EXPECT_NEAR(f.z(), b33 * std::cos(trim) * std::cos(trim), 1e-9 * b33);
+}
+
 TEST(AttitudeDependentRadiation, BadOptionsAreRefusedByName) {
   const TriangleMesh hull = test::trapezoidPrism(kL, kKeelHalf, kDeckHalf, kDepth);
   const MassProperties mp = trapezoidMass();
