@@ -31,7 +31,8 @@ ScenarioSample ScenarioSampler::sample() const {
   out.bodyVelocity = R.transpose() * s.linearVelocity;
   out.heaveForce = hull.lastLoads().pressure.force.z();
   out.state = toString(hull.capsize().state());
-  out.loads = sumLoadColumns(hull.hydrodynamics().loadModels(), hull.lastLoads().loads);
+  out.loads =
+      sumLoadColumns(hull.hydrodynamics().loadModels(), hull.lastLoads().loads, hull.lastLoads().radiation);
   return out;
 }
 

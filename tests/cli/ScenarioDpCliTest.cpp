@@ -74,6 +74,13 @@ statistics_from_s: 250
   EXPECT_NEAR(j["sway"]["mean"].get<double>(), F / kf, 0.01 * F / kf);
   EXPECT_NEAR(j["loads"]["dp"]["y_N"]["mean"].get<double>(), -F, 0.01 * F);
   EXPECT_LT(std::abs(j["surge"]["mean"].get<double>()), 1e-3);
+  // The radiation group (-A a - B v): the box is at rest after the transient, so it holds nothing
+  // (the transient left is 4e-6 of the offset), and the groups balance: wind + dp + radiation = m a.
+  const double radiation = j["loads"]["radiation"]["y_N"]["mean"].get<double>();
+  EXPECT_LT(std::abs(radiation), 1e-3 * F);
+  EXPECT_LT(std::abs(j["loads"]["wind"]["y_N"]["mean"].get<double>() +
+                     j["loads"]["dp"]["y_N"]["mean"].get<double>() + radiation),
+            0.01 * F);
 }
 
 // A beam current of 1 m/s acting through the relative velocity: the cross-flow drag
