@@ -49,11 +49,14 @@
 // wrap-around, and a row holds the four heading-only DOFs (8 floats) or, for heave and pitch, the
 // taps of both DOFs side by side (4 floats per w_e node). A step then makes three passes over the
 // components: the phases (k . x - w t + eps, with FastMath's vectorisable sin and cos, 5e-15
-// absolute), the stencils (heading fraction and w_e), and the interpolation, 8 + 16 multiply-adds
-// of 4 doubles each per component (about 1 + 4 cache lines read). The passes are compiled twice,
-// for the x86-64 baseline and for AVX2 + FMA, and the clone is picked once from the CPU's features
-// (as WaveField.cpp's kernel is); the two differ by the rounding of fused multiply-adds only. No
-// allocation in the step: the passes work on chunks of 64 components in arrays on the stack.
+// absolute), the stencils (heading fraction, w_e and the rows' offsets), and the interpolation
+// (about 1 + 4 cache lines read per component). The passes are compiled twice, for the x86-64
+// baseline and for AVX2 + FMA, and the clone is picked once from the CPU's features (as
+// WaveField.cpp's kernel is). The baseline interpolates in double; the AVX2 clone in single
+// precision, 8 floats to a register (4 + 8 multiply-adds per component), as the table is stored,
+// and sums the components in double: the two differ by about 1e-7 of the amplitude (the
+// weights' and sums' single-precision rounding), far inside the 0.5 % contract. No allocation in
+// the step: the passes work on chunks of 64 components in arrays on the stack.
 #include "hydro/forces/HeadTransverseDecomposition.h"
 
 #include <vector>
