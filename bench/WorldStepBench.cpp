@@ -17,8 +17,9 @@
 // hw_world_step: the same plus the time-step advice (one pass over each hull's vertices).
 // WorldStepDecomposition/<hulls>/<triangles>/<components>: the same world with every hull in the
 // head/transverse decomposition (ForceModelSwitch, as hw_hull_set_force_model: 40 strips, its
-// radiation at the sea's peak frequency; one model shared by the identical hulls, a table each,
-// built by a step before the timing), the distant ships of issue 18.
+// radiation at the sea's peak frequency; one model shared by the identical hulls, which start at
+// rest and so share one table (DecompositionTableCache), built by a step before the timing), the
+// distant ships of issue 18.
 // Counter us_per_hull: the iteration time divided by the number of hulls. WorldStep is timed like
 // HullStep (CPU time of the benchmark's thread decides the iteration count); WorldStepThreads uses
 // wall-clock time, the figure that matters when other threads work.
@@ -152,8 +153,8 @@ BENCHMARK(WorldStepThreads)
     ->Unit(benchmark::kMicrosecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
-// 10 hulls: each builds its own table (0.5 s, 16 MB) before the timing.
-BENCHMARK(WorldStepDecomposition)->Args({10, 5000, 128})->Iterations(2000)->Unit(benchmark::kMicrosecond);
+// 100 hulls, one table (0.45 s, 16 MB) built before the timing.
+BENCHMARK(WorldStepDecomposition)->Args({100, 5000, 128})->Iterations(200)->Unit(benchmark::kMicrosecond);
 BENCHMARK(WorldStepAdvised)->ArgsProduct({{1}, {5000}, {0, 128}})->Unit(benchmark::kMicrosecond);
 
 } // namespace

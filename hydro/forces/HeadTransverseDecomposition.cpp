@@ -2,6 +2,7 @@
 #include "hydro/forces/HeadTransverseDecomposition.h"
 
 #include "hydro/core/Error.h"
+#include "hydro/forces/DecompositionTableCache.h"
 #include "hydro/forces/DecompositionTransferTable.h"
 #include "hydro/forces/HydrostaticRestoring.h"
 #include "hydro/forces/LewisForm.h"
@@ -77,7 +78,7 @@ Vector6d DecomposedResponse::amplitude() const {
 }
 
 HeadTransverseDecomposition::HeadTransverseDecomposition(DecompositionHull hull, DecompositionSettings settings)
-    : hull_(std::move(hull)), settings_(settings) {
+    : hull_(std::move(hull)), settings_(settings), tableCache_(std::make_shared<DecompositionTableCache>()) {
   requireNonNegative(settings_.addedMassFactor, "added-mass factor b (s)");
   requireNonNegative(settings_.rollViscousDamping, "rollViscousDamping (N m s/rad)");
   require(settings_.density > 0.0 && std::isfinite(settings_.density),
@@ -379,8 +380,7 @@ Wrench HeadTransverseDecompositionLoad::evaluate(const RigidBodyState& state, do
   if (evaluation_ == DecompositionEvaluation::Direct) {
     F = model_->excitation(*waves_, where, psi, state.time, U);
   } else {
-    if (!table_ || !table_->covers(U))
-      table_ = std::make_unique<DecompositionTransferTable>(*model_, *waves_, U, tableSettings_);
+    if (!table_ || !table_->covers(U)) table_ = model_->tableCache().table(*model_, waves_, U, tableSettings_);
     F = table_->excitation(where, psi, state.time, U);
   }
   F *= rampFactor;

@@ -121,6 +121,8 @@ struct DecomposedResponse {
   Vector6d amplitude() const;
 };
 
+class DecompositionTableCache;
+
 class HeadTransverseDecomposition {
 public:
   /// Throws Error naming the value for b < 0, a negative restoring, mass or inertia, negative
@@ -150,6 +152,9 @@ public:
 
   const DecompositionHull& hull() const { return hull_; }
   const DecompositionSettings& settings() const { return settings_; }
+  /// The transfer tables of this model shared by its loads (DecompositionTableCache.h); thread-safe.
+  /// A copy of the model shares the cache object, not its tables (a table refers to one model).
+  DecompositionTableCache& tableCache() const { return *tableCache_; }
   /// A22 = int a22 dx of the strips' Lewis forms used by the sway diffraction (0 when it is off), kg.
   double swayAddedMass() const;
 
@@ -179,6 +184,7 @@ private:
   DecompositionHull hull_;
   DecompositionSettings settings_;
   std::vector<double> swayAddedMass_; // a22 per strip, kg/m (0 without sway diffraction)
+  std::shared_ptr<DecompositionTableCache> tableCache_;
 };
 
 class DecompositionTransferTable;
@@ -198,7 +204,8 @@ enum class DecompositionEvaluation {
 /// setMeanPose, at its slowly varying position, heading and speed and in its mean axes, as linear
 /// theory has it (SlowMotionFilter.h: no spurious second-order mean force from the first-order motion).
 /// The excitation comes from a DecompositionTransferTable (within 0.5 % of the direct evaluation),
-/// built at the first compute() for the ship's speed then, and rebuilt when the sea changes
+/// built at the first compute() for the ship's speed then (shared with the other loads of the same
+/// model asking for the same sea and speed: DecompositionTableCache.h), and rebuilt when the sea changes
 /// (setWaves, or on a hull a new field in the step's sea: computeInSea) or the speed leaves the
 /// table's range (physical variant). On a hull the waves and the ramp are the step's sea's
 /// (hydro/waves/Sea.h); compute() alone uses the field given here or to setWaves, and setRamp's.
@@ -238,7 +245,7 @@ private:
   double ramp_ = 0.0;
   DecompositionEvaluation evaluation_ = DecompositionEvaluation::Tabulated;
   DecompositionTableSettings tableSettings_;
-  std::unique_ptr<DecompositionTransferTable> table_;
+  std::shared_ptr<const DecompositionTransferTable> table_;
   std::optional<SlowMotionFilter> meanPose_;
 };
 

@@ -12,6 +12,7 @@
 #include "hydro/forces/DecompositionTransferTable.h"
 
 #include "hydro/core/Error.h"
+#include "hydro/forces/DecompositionTableCache.h"
 #include "hydro/hydrostatics/HullHydrostatics.h"
 #include "hydro/waves/SeaState.h"
 #include "meshes/generators/ShipHulls.h"
@@ -225,6 +226,39 @@ TEST(DecompositionTransferTable, LoadUsesTheTableAndRebuildsItForANewSea) {
     EXPECT_GT(oldDifference, 0.2 * newForce);
     EXPECT_THROW(tabulated.setWaves(nullptr), Error);
   }
+}
+
+// Loads of one model share a table when they ask for the same sea and the same speed
+// (DecompositionTableCache): a fleet started at rest builds one table, not one per ship. Another
+// speed or another sea gets its own; a table goes when no load holds it. A shared table gives
+// each load exactly what a table of its own would (the same table, bit for bit: a load of an
+// identical model, whose cache is its own, gives the same wrench).
+TEST(DecompositionTransferTable, LoadsOfOneModelShareATableForOneSeaAndSpeed) {
+  const auto m = model(DecompositionVariant::Physical);
+  const auto first = sea(8.0, 2.0, 16, 1), second = sea(11.0, -1.0, 16, 2);
+  HeadTransverseDecompositionLoad a(m, first), b(m, first);
+  auto c = std::make_unique<HeadTransverseDecompositionLoad>(m, first);
+  auto d = std::make_unique<HeadTransverseDecompositionLoad>(m, second);
+  const RigidBodyState rest = stateAt(*m, 1.0, 0.4, 0.0), moving = stateAt(*m, 1.0, 0.4, 3.0);
+  const Wrench wa = a.compute(rest, 0.02), wb = b.compute(rest, 0.02);
+  c->compute(moving, 0.02);
+  d->compute(rest, 0.02);
+  EXPECT_EQ(a.table(), b.table());
+  EXPECT_NE(c->table(), a.table());
+  EXPECT_NE(d->table(), a.table());
+  EXPECT_EQ(m->tableCache().liveTables(), 3u);
+  EXPECT_EQ(wa.force, wb.force);
+  EXPECT_EQ(wa.moment, wb.moment);
+  {
+    const auto twin = std::make_shared<const HeadTransverseDecomposition>(*m);
+    HeadTransverseDecompositionLoad alone(twin, first);
+    const Wrench own = alone.compute(rest, 0.02);
+    EXPECT_NE(alone.table(), a.table()); // a table refers to its own model object
+    EXPECT_EQ(own.force, wa.force);
+    EXPECT_EQ(own.moment, wa.moment);
+  }
+  c.reset(), d.reset();
+  EXPECT_EQ(m->tableCache().liveTables(), 1u);
 }
 
 // The table is rebuilt around the present speed when the ship leaves its range.
