@@ -23,6 +23,7 @@
 // Counter us_per_hull: the iteration time divided by the number of hulls. WorldStep is timed like
 // HullStep (CPU time of the benchmark's thread decides the iteration count); WorldStepThreads uses
 // wall-clock time, the figure that matters when other threads work.
+#include "hydro/core/Constants.h"
 #include "hydro/forces/ForceModelSwitch.h"
 #include "hydro/hydrostatics/HullHydrostatics.h"
 #include "hydro/waves/SeaState.h"
@@ -95,7 +96,7 @@ struct World {
   void useDecomposition(const TriangleMesh& mesh, const MassProperties& mp, const Pose& atDraft) {
     const auto model =
         std::make_shared<const HeadTransverseDecomposition>(decompositionHull(mesh, mp, atDraft, 40));
-    const double peakFrequency = 2.0 * 3.141592653589793 / 8.0;
+    const double peakFrequency = 2.0 * kPi / 8.0;
     for (std::size_t i = 0; i < dynamics.water.hullCount(); ++i) {
       auto load = std::make_shared<HeadTransverseDecompositionLoad>(model, dynamics.water.sea().field());
       switches.push_back(std::make_unique<ForceModelSwitch>(dynamics.water.hull(i).hydrodynamics(), load,

@@ -26,7 +26,7 @@ LoadColumns sumLoadColumns(const std::vector<std::shared_ptr<LoadModel>>& models
                            const Wrench& implicitRadiation) {
   LoadColumns columns;
   columns.fill(Eigen::Vector3d::Zero());
-  columns[5] =
+  columns[std::size_t(outputLoadColumn(LoadGroup::Radiation))] =
       Eigen::Vector3d(implicitRadiation.force.x(), implicitRadiation.force.y(), implicitRadiation.moment.z());
   for (std::size_t i = 0; i < models.size() && i < loads.size(); ++i)
     if (const int k = outputLoadColumn(models[i]->group()); k >= 0)

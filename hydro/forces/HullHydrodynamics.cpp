@@ -43,12 +43,15 @@ void HullHydrodynamics::setRadiation(RadiationCoefficients r) {
   radiation_ = std::move(r);
 }
 
-Eigen::Matrix3d HullHydrodynamics::dampingAxes(const Eigen::Quaterniond& bodyToWorld) const {
-  const Eigen::Matrix3d R = bodyToWorld.toRotationMatrix();
+Eigen::Matrix3d HullHydrodynamics::dampingAxes(const Eigen::Quaterniond& bodyToWorld,
+                                               const Eigen::Matrix3d& R) const {
   if (attitude_) return R; // the table's coefficients are in body axes already, heel included
   // Constant coefficients are the upright hull's, stated in the water's axes (the body's turned
   // back about x by the heel, so that their y and z are horizontal and vertical), as the
   // attitude-dependent table keeps its fractions of critical damping (AttitudeDependentRadiation.h).
+  // Linear seakeeping states its coefficients in axes that follow the mean position and do not roll
+  // with the hull (Fossen 2011, "Handbook of Marine Craft Hydrodynamics and Motion Control", ch. 5,
+  // the seakeeping frame).
   // Heave damping then stays vertical at heel instead of turning into a sway force with the body's
   // z axis. The roll rate about x is the same in both axes.
   const double heel = AttitudeDependentRadiation::heelOf(bodyToWorld);
@@ -84,7 +87,7 @@ const HydroLoads& HullHydrodynamics::compute(const RigidBodyState& state, const 
   }
   const RadiationCoefficients& radiation = currentRadiation();
   loads_.addedMass = rotateToWorld(radiation.addedMass, R);
-  loads_.damping = rotateToWorld(linearisedDamping(radiation, rollRate), dampingAxes(state.pose.rotation));
+  loads_.damping = rotateToWorld(linearisedDamping(radiation, rollRate), dampingAxes(state.pose.rotation, R));
 
   const Matrix6d M = rigidBodyMassMatrix(mass_.mass, mass_.inertia, R);
   Wrench weight{mass_.mass * gravityWorld, Eigen::Vector3d::Zero()};

@@ -70,7 +70,8 @@ public:
   const RadiationCoefficients& currentRadiation() const { return attitude_ ? current_ : radiation_; }
   /// The axes the damping matrix of the step acts in (to the hydro frame): the water's axes for
   /// constant coefficients, body axes for the attitude-dependent table (see compute()).
-  Eigen::Matrix3d dampingAxes(const Eigen::Quaterniond& bodyToWorld) const;
+  /// `R` is `bodyToWorld` as a matrix (the step has it already).
+  Eigen::Matrix3d dampingAxes(const Eigen::Quaterniond& bodyToWorld, const Eigen::Matrix3d& R) const;
   /// Adds the added mass's Coriolis-centripetal force and Munk moment (AddedMassCoriolis.h),
   /// explicitly, from the step's added mass and the state's velocity (default off).
   void setAddedMassCoriolis(bool on) { coriolis_ = on; }
